@@ -1,0 +1,20 @@
+# Every third-party dependency, found as an imported target. scripts/install_deps.sh installs them.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+if(EHLB_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+
+# HDF5's find module provides hdf5::hdf5 on CMake >= 3.19; keep one project-side name.
+if(TARGET hdf5::hdf5)
+  add_library(ehlb_hdf5 INTERFACE)
+  target_link_libraries(ehlb_hdf5 INTERFACE hdf5::hdf5)
+else()
+  message(FATAL_ERROR "HDF5 found but no imported target hdf5::hdf5")
+endif()

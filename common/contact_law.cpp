@@ -1,0 +1,92 @@
+#include "common/contact_law.hpp"
+
+#include "common/ehl_spring.hpp"
+#include "common/error.hpp"
+#include "common/moes.hpp"
+
+#include <cmath>
+
+namespace common {
+
+ContactResponse DryHertzLaw::evaluate(double delta, double delta_rate, double u_s) const {
+    require_finite("approach", delta, "m");
+    require_finite("approach rate", delta_rate, "m/s");
+    require_non_negative("u_s", u_s, "m/s");
+    ContactResponse r;
+    if (delta > 0.0) {
+        const double sq = std::sqrt(delta);
+        r.force = g_.k_hertz * delta * sq;
+        r.stiffness = 1.5 * g_.k_hertz * sq;
+    }
+    return r;
+}
+
+EhlFitLaw::EhlFitLaw(const HertzGeometry& g, const Lubricant& lub, DampingModel damping)
+    : g_(g), lub_(lub), damping_(damping) {
+    validate(lub_);
+    require_range("kappa", g_.kappa, fit_domain.kappa_min, fit_domain.kappa_max);
+}
+
+namespace {
+
+unsigned m_flags(double M) {
+    if (M < fit_domain.M_min) return contact_flag_M_below_fit;
+    if (M > fit_domain.M_max) return contact_flag_M_above_fit;
+    return contact_flag_none;
+}
+
+} // namespace
+
+ContactResponse EhlFitLaw::evaluate(double delta, double delta_rate, double u_s) const {
+    require_finite("approach", delta, "m");
+    require_finite("approach rate", delta_rate, "m/s");
+    require_non_negative("u_s", u_s, "m/s");
+    if (u_s == 0.0) {
+        ContactResponse r = DryHertzLaw(g_).evaluate(delta, delta_rate, u_s);
+        r.flags |= contact_flag_dry_no_speed;
+        return r;
+    }
+    const MoesParameters unit = moes_parameters(1.0, g_.e_prime, g_.Rx, lub_.eta0, lub_.alpha, u_s);
+    const double L = unit.L;
+    require_range("L", L, fit_domain.L_min, fit_domain.L_max);
+    const double kappa = g_.kappa;
+    auto source = [&](double M) {
+        const DeltaInf d = delta_inf_fit(M, L, kappa, MRange::power_law);
+        return DeltaInfSample{d.value, d.dlnM};
+    };
+    const SpringSolution s = solve_ehl_spring(delta, unit.M, g_.k_hertz, source);
+    ContactResponse r;
+    r.force = s.force;
+    r.stiffness = s.stiffness;
+    r.M = s.M;
+    r.L = L;
+    r.flags = m_flags(s.M);
+    if (damping_ == DampingModel::eq11_fit) {
+        const DampingFit C = damping_fit(s.M, L, MRange::power_law);
+        r.damping = damping_dimensional(g_, s.force, u_s, C.value);
+        if (kappa < 1.0) r.flags |= contact_flag_damping_noncircular;
+    }
+    return r;
+}
+
+double EhlFitLaw::approach_from_load(double load, double u_s) const {
+    require_positive("load", load, "N");
+    require_non_negative("u_s", u_s, "m/s");
+    const double c = hertz_approach_from_load(g_, load);
+    if (u_s == 0.0) return c;
+    const MoesParameters mp = moes_parameters(load, g_.e_prime, g_.Rx, lub_.eta0, lub_.alpha, u_s);
+    return delta_inf_fit(mp.M, mp.L, g_.kappa, MRange::power_law).value * c;
+}
+
+DimensionlessSpring ehl_fit_dimensionless_force(double Delta, double M, double L, double kappa,
+                                                MRange policy) {
+    require_positive("M", M);
+    auto source = [&](double m) {
+        const DeltaInf d = delta_inf_fit(m, L, kappa, policy);
+        return DeltaInfSample{d.value, d.dlnM};
+    };
+    const SpringSolution s = solve_ehl_spring(Delta, M, 1.0, source);
+    return {s.force, s.stiffness};
+}
+
+} // namespace common
