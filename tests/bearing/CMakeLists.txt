@@ -1,0 +1,1 @@
+# Tests of the bearing library and the bearing_sim tool.

@@ -1,0 +1,1 @@
+# Tests of the ehl library and the ehl_tables tool.
