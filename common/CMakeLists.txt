@@ -9,6 +9,8 @@ add_library(common
   ehl_fits.cpp
   film_formulas.cpp
   contact_law.cpp
+  config.cpp
+  hdf5_file.cpp
   ${EHLB_VERSION_CPP})
 set_source_files_properties(${EHLB_VERSION_CPP} PROPERTIES GENERATED TRUE)
 add_dependencies(common ehlb_version_info)

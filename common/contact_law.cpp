@@ -24,7 +24,7 @@ ContactResponse DryHertzLaw::evaluate(double delta, double delta_rate, double u_
 EhlFitLaw::EhlFitLaw(const HertzGeometry& g, const Lubricant& lub, DampingModel damping)
     : g_(g), lub_(lub), damping_(damping) {
     validate(lub_);
-    require_range("kappa", g_.kappa, fit_domain.kappa_min, fit_domain.kappa_max);
+    require_range("kappa", g_.kappa, fit_domain.kappa_min * (1.0 - 1e-9), fit_domain.kappa_max);
 }
 
 namespace {

@@ -46,6 +46,8 @@ PowerLaw delta_inf_fit_kappa_005(double L) {
 DeltaInf delta_inf_fit(double M, double L, double kappa, MRange policy) {
     const bool inside = check_M(M, policy);
     check_L(L);
+    // kappa computed from geometry may miss the bound by rounding: accept 1e-9 relative and clamp.
+    if (kappa < fit_domain.kappa_min && kappa >= fit_domain.kappa_min * (1.0 - 1e-9)) kappa = fit_domain.kappa_min;
     require_range("kappa", kappa, fit_domain.kappa_min, fit_domain.kappa_max);
     const double lnM = std::log(M);
     auto eval = [&](PowerLaw pl) {

@@ -1,0 +1,143 @@
+#include "ehl_tables/deformation.hpp"
+
+#include "common/elliptic.hpp"
+#include "common/error.hpp"
+
+#include <fftw3.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <utility>
+
+namespace ehl {
+
+namespace {
+
+/// Antiderivative of 1/sqrt(u^2 + v^2): d^2F/(du dv) = 1/r.
+double antiderivative(double u, double v) {
+    double f = 0.0;
+    if (u != 0.0) f += u * std::asinh(v / std::fabs(u));
+    if (v != 0.0) f += v * std::asinh(u / std::fabs(v));
+    return f;
+}
+
+/// Process-wide FFTW plans, one pair per padded size (planning is not thread safe: guarded).
+struct PlanPair {
+    fftw_plan fwd;
+    fftw_plan bwd;
+};
+
+std::mutex& plan_mutex() {
+    static std::mutex m;
+    return m;
+}
+
+PlanPair get_plans(int s0, int s1, double* rin, fftw_complex* spec, double* rout) {
+    static std::map<std::pair<int, int>, PlanPair> cache;
+    std::lock_guard<std::mutex> lock(plan_mutex());
+    auto it = cache.find({s0, s1});
+    if (it != cache.end()) return it->second;
+    // Planning with FFTW_ESTIMATE does not touch the arrays; plans are executed on other arrays of the
+    // same (fftw_malloc) alignment through the new-array interface.
+    PlanPair p;
+    p.fwd = fftw_plan_dft_r2c_2d(s0, s1, rin, spec, FFTW_ESTIMATE);
+    p.bwd = fftw_plan_dft_c2r_2d(s0, s1, spec, rout, FFTW_ESTIMATE);
+    if (!p.fwd || !p.bwd) throw common::Error("FFTW planning failed for size " + std::to_string(s0));
+    cache.emplace(std::make_pair(s0, s1), p);
+    return p;
+}
+
+} // namespace
+
+double kernel_rectangle_integral(double kappa, double x1, double x2, double y1, double y2) {
+    const double u1 = kappa * x1, u2 = kappa * x2;
+    return (antiderivative(u2, y2) - antiderivative(u1, y2) - antiderivative(u2, y1) + antiderivative(u1, y1)) /
+           kappa;
+}
+
+Deformation::Deformation(const Grid& g, double kappa) : grid_(g), kappa_(kappa) {
+    common::require_range("kappa", kappa, 1e-3, 1.0);
+    scale_ = 1.0 / (std::numbers::pi * common::elliptic_ke(kappa).K);
+    s0_ = 2 * (g.ny - 1);
+    s1_ = 2 * (g.nx - 1);
+    const std::size_t nreal = static_cast<std::size_t>(s0_) * s1_;
+    const std::size_t ncplx = static_cast<std::size_t>(s0_) * (s1_ / 2 + 1);
+    real_in_ = fftw_alloc_real(nreal);
+    real_out_ = fftw_alloc_real(nreal);
+    spec_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(ncplx));
+    const PlanPair p = get_plans(s0_, s1_, real_in_, reinterpret_cast<fftw_complex*>(spec_), real_out_);
+    plan_fwd_ = p.fwd;
+    plan_bwd_ = p.bwd;
+
+    // Kernel on the periodic padded grid: offsets -(n-1)..(n-2) (offset n-1 aliases -(n-1), which only
+    // couples boundary nodes, whose pressure is zero).
+    std::memset(real_in_, 0, nreal * sizeof(double));
+    for (int r = 0; r < s0_; ++r) {
+        const int dj = r < g.ny ? r : r - s0_;
+        for (int c = 0; c < s1_; ++c) {
+            const int di = c < g.nx ? c : c - s1_;
+            real_in_[static_cast<std::size_t>(r) * s1_ + c] = coefficient(di, dj);
+        }
+    }
+    fftw_execute_dft_r2c(static_cast<fftw_plan>(plan_fwd_), real_in_, reinterpret_cast<fftw_complex*>(spec_));
+    kernel_spec_.assign(spec_, spec_ + ncplx);
+    const double inv = 1.0 / static_cast<double>(nreal);
+    for (auto& c : kernel_spec_) c *= inv;
+    std::memset(real_in_, 0, nreal * sizeof(double));
+}
+
+Deformation::Deformation(Deformation&& o) noexcept
+    : grid_(o.grid_), kappa_(o.kappa_), scale_(o.scale_), s0_(o.s0_), s1_(o.s1_), real_in_(o.real_in_),
+      real_out_(o.real_out_), spec_(o.spec_), kernel_spec_(std::move(o.kernel_spec_)), plan_fwd_(o.plan_fwd_),
+      plan_bwd_(o.plan_bwd_) {
+    o.real_in_ = o.real_out_ = nullptr;
+    o.spec_ = nullptr;
+}
+
+Deformation::~Deformation() {
+    if (real_in_) fftw_free(real_in_);
+    if (real_out_) fftw_free(real_out_);
+    if (spec_) fftw_free(spec_);
+}
+
+double Deformation::coefficient(int di, int dj) const {
+    const double x = di * grid_.hx, y = dj * grid_.hy;
+    return scale_ * kernel_rectangle_integral(kappa_, x - 0.5 * grid_.hx, x + 0.5 * grid_.hx, y - 0.5 * grid_.hy,
+                                              y + 0.5 * grid_.hy);
+}
+
+void Deformation::apply(const double* P, double* D) {
+    const int nx = grid_.nx, ny = grid_.ny;
+    // Interior of P into the padded buffer; the padding and the boundary rows/columns stay zero.
+    for (int j = 1; j < ny - 1; ++j) {
+        double* dst = real_in_ + static_cast<std::size_t>(j) * s1_;
+        const double* src = P + static_cast<std::size_t>(j) * nx;
+        for (int i = 1; i < nx - 1; ++i) dst[i] = src[i];
+    }
+    fftw_execute_dft_r2c(static_cast<fftw_plan>(plan_fwd_), real_in_, reinterpret_cast<fftw_complex*>(spec_));
+    const std::size_t ncplx = static_cast<std::size_t>(s0_) * (s1_ / 2 + 1);
+    const std::complex<double>* ks = kernel_spec_.data();
+    for (std::size_t k = 0; k < ncplx; ++k) spec_[k] *= ks[k];
+    fftw_execute_dft_c2r(static_cast<fftw_plan>(plan_bwd_), reinterpret_cast<fftw_complex*>(spec_), real_out_);
+    for (int j = 0; j < ny; ++j) {
+        const double* src = real_out_ + static_cast<std::size_t>(j) * s1_;
+        double* dst = D + static_cast<std::size_t>(j) * nx;
+        for (int i = 0; i < nx; ++i) dst[i] = src[i];
+    }
+}
+
+void Deformation::apply_direct(const double* P, double* D) const {
+    const int nx = grid_.nx, ny = grid_.ny;
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            double s = 0.0;
+            for (int jj = 1; jj < ny - 1; ++jj)
+                for (int ii = 1; ii < nx - 1; ++ii) s += coefficient(i - ii, j - jj) * P[jj * nx + ii];
+            D[j * nx + i] = s;
+        }
+}
+
+} // namespace ehl
