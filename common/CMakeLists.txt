@@ -11,6 +11,7 @@ add_library(common
   contact_law.cpp
   config.cpp
   hdf5_file.cpp
+  output.cpp
   ${EHLB_VERSION_CPP})
 set_source_files_properties(${EHLB_VERSION_CPP} PROPERTIES GENERATED TRUE)
 add_dependencies(common ehlb_version_info)

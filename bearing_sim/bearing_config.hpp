@@ -1,0 +1,107 @@
+#pragma once
+/// The bearing simulator's configuration: one schema (every key with unit, default, range and doc) and
+/// the validated, typed struct built from it, including the cross-key checks of impossible geometry.
+
+#include "common/config.hpp"
+#include "common/lubricant.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace bearing {
+
+/// Deep-groove ball bearing geometry.
+struct BearingGeometry {
+    int balls = 0;                     ///< number of rolling elements Z [-]
+    double ball_diameter = 0.0;        ///< ball diameter D [m]
+    double pitch_diameter = 0.0;       ///< pitch diameter d_m [m]
+    double inner_conformity = 0.0;     ///< inner groove radius / ball diameter f_i [-]
+    double outer_conformity = 0.0;     ///< outer groove radius / ball diameter f_o [-]
+    double radial_clearance = 0.0;     ///< radial internal clearance P_d (diametral play) [m]
+    double bore = 0.0;                 ///< inner-ring bore [m]
+    double outer_diameter = 0.0;       ///< outer-ring outside diameter [m]
+    double width = 0.0;                ///< ring width [m]
+    double outer_shoulder_diameter = 0.0; ///< outer-ring land (shoulder) diameter [m]
+
+    /// Inner groove bottom diameter d_i = d_m - D - P_d/2 [m].
+    double inner_groove_diameter() const { return pitch_diameter - ball_diameter - 0.5 * radial_clearance; }
+    /// Outer groove bottom diameter d_o = d_m + D + P_d/2 [m] (NOTES.md 4).
+    double outer_groove_diameter() const { return pitch_diameter + ball_diameter + 0.5 * radial_clearance; }
+    /// Distance of the groove curvature centres at zero load, A0 = (f_i + f_o - 1) D [m].
+    double centre_distance() const { return (inner_conformity + outer_conformity - 1.0) * ball_diameter; }
+    /// Free contact angle with the rings pushed axially until contact, cos a0 = 1 - P_d/(2 A0) [rad].
+    double free_contact_angle() const;
+};
+
+/// Elastic and inertial material data.
+struct Materials {
+    double ball_youngs_modulus = 0.0; ///< [Pa]
+    double ball_poisson = 0.0;        ///< [-]
+    double ball_density = 0.0;        ///< [kg/m^3]
+    double ring_youngs_modulus = 0.0; ///< [Pa]
+    double ring_poisson = 0.0;        ///< [-]
+    double ring_density = 0.0;        ///< [kg/m^3]
+};
+
+/// Operating point.
+struct OperatingPoint {
+    double shaft_speed_rpm = 0.0; ///< inner-ring (shaft) speed [rpm]; outer ring not rotating
+    double axial_load = 0.0;      ///< axial load on the outer ring F_z [N]
+    double radial_load = 0.0;     ///< radial load on the outer ring F_x [N]
+    bool centrifugal = true;      ///< include the balls' centrifugal force
+};
+
+/// Contact law selection.
+enum class ContactModel { dry, ehl_fit, ehl_table };
+
+/// Contact damping selection.
+enum class ContactDamping { none, eq11, table, fixed };
+
+struct ContactSettings {
+    ContactModel model = ContactModel::dry;
+    std::string table_path;        ///< HDF5 table of ehl_tables (for ehl-table) [path]
+    ContactDamping damping = ContactDamping::eq11;
+    double fixed_damping = 0.0;    ///< viscous damping per contact for damping = fixed [N s/m]
+};
+
+/// Speed sweep: `points` speeds evenly spaced in [min, max].
+struct SpeedSweep {
+    double min_rpm = 0.0;
+    double max_rpm = 0.0;
+    int points = 0;
+    /// The sweep's speeds [rpm].
+    std::vector<double> speeds() const;
+};
+
+/// Validated configuration of one bearing run.
+struct BearingConfig {
+    std::string name;
+    BearingGeometry geometry;
+    Materials materials;
+    common::Lubricant lubricant;
+    OperatingPoint operating;
+    ContactSettings contact;
+    SpeedSweep sweep;
+    std::string output_directory;
+    /// The effective configuration (every key) as TOML, recorded in every output.
+    std::string effective_toml;
+    /// The validated generic config (for the position of keys in messages).
+    common::Config raw;
+};
+
+/// The schema of bearing_sim config files (defaults, units, ranges, one-line docs).
+const common::ConfigSchema& bearing_schema();
+
+/// Reads, validates and cross-checks a config file with --set overrides; throws common::Error naming
+/// the key and its position.
+BearingConfig load_bearing_config(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+
+/// As load_bearing_config, from TOML text (tests).
+BearingConfig parse_bearing_config(const std::string& text, const std::string& source_name,
+                                   const std::vector<std::string>& overrides = {});
+
+std::string to_string(ContactModel m);
+std::string to_string(ContactDamping d);
+
+} // namespace bearing

@@ -1,0 +1,111 @@
+#include "bearing_sim/contact_analysis.hpp"
+
+#include "bearing_sim/kinematics.hpp"
+#include "common/contact_law.hpp"
+#include "common/ehl_fits.hpp"
+#include "common/moes.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace bearing {
+
+ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
+    const BearingGeometry& geom = cfg.geometry;
+    const Materials& mat = cfg.materials;
+    const double Fa = cfg.operating.axial_load;
+    ContactAnalysis out;
+    out.dry = rigid_axial_equilibrium(geom, mat, Fa, 0.0, dry_approach);
+    const double alpha = out.dry.contact_angle;
+    const double Q = out.dry.ball_load;
+    for (bool inner : {true, false}) {
+        const common::HertzGeometry g = contact_hertz_geometry(geom, mat, inner, alpha);
+        const common::HertzContact c = common::hertz_contact(g, Q);
+        out.contacts.push_back({inner ? "inner" : "outer", g.Rx, g.Ry, g.kappa, c.a, c.b, c.p_h, c.approach,
+                                c.stiffness});
+    }
+    const common::Lubricant lub = cfg.lubricant;
+    const ApproachFunction ehl = [&](const common::HertzGeometry& g, double load, double u_s) {
+        return common::EhlFitLaw(g, lub).approach_from_load(load, u_s);
+    };
+    for (double rpm : cfg.sweep.speeds()) {
+        if (rpm <= 0.0) {
+            out.skipped_speeds.push_back(rpm);
+            continue;
+        }
+        const double w = rpm_to_rad_s(rpm);
+        const RigidAxialEquilibrium e = rigid_axial_equilibrium(geom, mat, Fa, w, ehl);
+        for (bool inner : {true, false}) {
+            const common::HertzGeometry g = contact_hertz_geometry(geom, mat, inner, alpha);
+            const common::EhlFitLaw law(g, lub);
+            const double us = sum_velocity(geom, w, alpha);
+            const common::MoesParameters mp = common::moes_parameters(Q, g.e_prime, g.Rx, lub.eta0, lub.alpha, us);
+            const double d_ehl = law.approach_from_load(Q, us);
+            const common::ContactResponse r = law.evaluate(d_ehl, 0.0, us);
+            ContactSpeedRow row{};
+            row.speed_rpm = rpm;
+            row.race = inner ? "inner" : "outer";
+            row.u_s = us;
+            row.M = mp.M;
+            row.L = mp.L;
+            row.delta_inf = common::delta_inf_fit(mp.M, mp.L, g.kappa, common::MRange::power_law).value;
+            row.approach_ehl = d_ehl;
+            row.stiffness_dry = common::hertz_contact(g, Q).stiffness;
+            row.stiffness_ehl = r.stiffness;
+            row.C_eq11 = common::damping_fit(mp.M, mp.L, common::MRange::power_law).value;
+            row.c_eq11 = r.damping;
+            row.alpha_ehl = e.contact_angle;
+            row.load_ehl = e.ball_load;
+            row.flags = r.flags;
+            out.rows.push_back(row);
+        }
+    }
+    return out;
+}
+
+namespace {
+double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+} // namespace
+
+common::Table static_table(const ContactAnalysis& a) {
+    common::Table t({"race", "alpha_deg", "Q_N", "Rx_m", "Ry_m", "kappa", "a_m", "b_m", "p_h_Pa", "approach_m",
+                     "k_dry_N_per_m"});
+    for (const auto& c : a.contacts)
+        t.row()
+            .add(c.race)
+            .add(deg(a.dry.contact_angle))
+            .add(a.dry.ball_load)
+            .add(c.Rx)
+            .add(c.Ry)
+            .add(c.kappa)
+            .add(c.a)
+            .add(c.b)
+            .add(c.p_h)
+            .add(c.approach)
+            .add(c.stiffness);
+    return t;
+}
+
+common::Table speed_table(const ContactAnalysis& a) {
+    common::Table t({"speed_rpm", "race", "u_s_m_per_s", "M", "L", "delta_inf", "approach_ehl_m", "k_dry_N_per_m",
+                     "k_ehl_N_per_m", "C_eq11", "c_eq11_Ns_per_m", "alpha_ehl_deg", "Q_ehl_N", "fit_flags"});
+    for (const auto& r : a.rows)
+        t.row()
+            .add(r.speed_rpm)
+            .add(r.race)
+            .add(r.u_s)
+            .add(r.M)
+            .add(r.L)
+            .add(r.delta_inf)
+            .add(r.approach_ehl)
+            .add(r.stiffness_dry)
+            .add(r.stiffness_ehl)
+            .add(r.C_eq11)
+            .add(r.c_eq11)
+            .add(deg(r.alpha_ehl))
+            .add(r.load_ehl)
+            .add(static_cast<double>(r.flags));
+    return t;
+}
+
+} // namespace bearing
