@@ -6,11 +6,25 @@ add_library(bearing
   kinematics.cpp
   rigid_ring.cpp
   contact_analysis.cpp
-  app.cpp)
+  app.cpp
+  # bearing model: ring interface, contact laws, balls and contact geometry, statics, modes
+  outer_ring.cpp
+  contact_laws.cpp
+  bearing_model.cpp
+  statics.cpp
+  modal.cpp
+  analysis.cpp
+  results_io.cpp
+  # outer ring: section geometry, mapped Q9 mesh, Fourier-axisymmetric FE, eigen-solver, CMS reduction
+  ring_section.cpp
+  ring_mesh.cpp
+  subspace_eigen.cpp
+  ring_fe.cpp
+  cms.cpp)
 target_include_directories(bearing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bearing
   PUBLIC common Eigen3::Eigen ehlb::options
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE ehlb_hdf5 CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(bearing_sim main.cpp)
 target_link_libraries(bearing_sim PRIVATE bearing ehlb::options)

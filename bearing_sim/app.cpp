@@ -1,7 +1,9 @@
 #include "bearing_sim/app.hpp"
 
+#include "bearing_sim/analysis.hpp"
 #include "bearing_sim/bearing_config.hpp"
 #include "bearing_sim/contact_analysis.hpp"
+#include "bearing_sim/results_io.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/version.hpp"
@@ -9,8 +11,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <unistd.h>
 #include <iostream>
 #include <numbers>
 
@@ -39,11 +44,6 @@ void add_common(CLI::App* sub, CommonOptions& o) {
     sub->add_flag("--json", o.json, "print the result as one JSON object on stdout (progress goes to stderr)");
 }
 
-std::string provenance(const BearingConfig& cfg, const std::string& command) {
-    return "bearing_sim " + command + " | version " + common::program_version() + " | commit " +
-           common::git_commit() + " | config " + cfg.raw.source();
-}
-
 double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 int run_contact(const CommonOptions& o) {
@@ -67,8 +67,7 @@ int run_contact(const CommonOptions& o) {
                               sp.csv(header + "\nper speed: EHL quantities at the dry-equilibrium ball load and "
                                               "contact angle; alpha_ehl, Q_ehl: rigid-ring equilibrium with EHL "
                                               "contacts"));
-    common::write_text_atomic(out / "effective_config.toml",
-                              "# " + provenance(cfg, "contact") + "\n" + cfg.effective_toml);
+    write_effective_config(out, cfg, "contact");
 
     if (o.json) {
         nlohmann::json j;
@@ -121,6 +120,167 @@ int run_contact(const CommonOptions& o) {
     return 0;
 }
 
+fs::path output_dir(const CommonOptions& o, const BearingConfig& cfg) {
+    return o.out.empty() ? fs::path(cfg.output_directory) : fs::path(o.out);
+}
+
+void echo_run(std::ostream& log, const BearingConfig& cfg, const std::string& command, const OuterRing& ring) {
+    log << provenance(cfg, command) << "\n"
+        << "case " << cfg.name << ": contact " << to_string(cfg.contact.model) << ", damping "
+        << to_string(cfg.contact.damping) << ", F_a = " << cfg.operating.axial_load << " N, F_r = "
+        << cfg.operating.radial_load << " N, speed " << cfg.operating.shaft_speed_rpm << " rpm, centrifugal "
+        << (cfg.operating.centrifugal ? "on" : "off") << ", ring " << ring.description() << "\n";
+}
+
+nlohmann::json static_json(const BearingModel& model, const StaticResult& s) {
+    nlohmann::json j;
+    j["speed_rpm"] = model.speed_rpm();
+    j["axial_stiffness_N_per_m"] = s.axial_stiffness;
+    j["axial_displacement_m"] = s.axial_displacement;
+    j["newton_iterations"] = s.iterations;
+    for (const auto& b : s.balls)
+        j["balls"].push_back({{"theta_deg", deg(b.theta)},
+                              {"alpha_inner_deg", deg(b.inner.angle)},
+                              {"alpha_outer_deg", deg(b.outer.angle)},
+                              {"load_inner_N", b.inner.force},
+                              {"load_outer_N", b.outer.force},
+                              {"approach_inner_m", b.inner.approach},
+                              {"approach_outer_m", b.outer.approach}});
+    return j;
+}
+
+nlohmann::json modes_json(const BearingModel& model, const std::vector<BearingMode>& modes) {
+    nlohmann::json j;
+    j["speed_rpm"] = model.speed_rpm();
+    j["modes"] = nlohmann::json::array();
+    for (const auto& m : modes)
+        j["modes"].push_back({{"f_hz", m.f_hz}, {"label", m.label}, {"harmonic", m.harmonic},
+                              {"ball_energy_fraction", m.ball_fraction}});
+    return j;
+}
+
+void print_static(std::ostream& os, const StaticResult& s) {
+    common::Table t({"ball", "theta_deg", "alpha_in_deg", "alpha_out_deg", "Q_in_N", "Q_out_N", "delta_in_m",
+                     "delta_out_m"});
+    for (std::size_t i = 0; i < s.balls.size(); ++i) {
+        const auto& b = s.balls[i];
+        t.row()
+            .add(static_cast<double>(i + 1))
+            .add(deg(b.theta))
+            .add(deg(b.inner.angle))
+            .add(deg(b.outer.angle))
+            .add(b.inner.force)
+            .add(b.outer.force)
+            .add(b.inner.approach)
+            .add(b.outer.approach);
+    }
+    os << "static equilibrium (" << s.iterations << " Newton iterations, residual " << s.residual
+       << " N): axial stiffness " << s.axial_stiffness << " N/m, mean axial ring displacement "
+       << s.axial_displacement << " m\n"
+       << t.pretty();
+}
+
+void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool ring_only) {
+    common::Table t({"mode", "f_hz", "label", "harmonic", "ball_energy"});
+    int k = 0;
+    for (const auto& m : modes) {
+        ++k;
+        if (ring_only && m.label == "ball") continue;
+        t.row().add(static_cast<double>(k)).add(m.f_hz).add(m.label).add(static_cast<double>(m.harmonic)).add(m.ball_fraction);
+    }
+    os << t.pretty(5);
+}
+
+/// Progress lines on stderr ("done/total, ETA").
+std::function<void(int, int)> progress_printer(const std::string& what) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool tty = ::isatty(2) != 0;
+    return [=](int done, int total) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double eta = done > 0 ? el / done * (total - done) : 0.0;
+        std::fprintf(stderr, "%s%s %d/%d, %.1f s elapsed, ETA %.1f s%s", tty ? "\r" : "", what.c_str(), done, total,
+                     el, eta, tty && done < total ? "" : "\n");
+        std::fflush(stderr);
+    };
+}
+
+enum class Task { statics, modes, sweep, run };
+
+int run_analysis(const CommonOptions& o, Task task) {
+    const BearingConfig cfg = load_bearing_config(o.config, o.overrides);
+    const fs::path out = output_dir(o, cfg);
+    std::ostream& log = o.json ? std::cerr : std::cout;
+    common::ensure_output_directory(out);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::shared_ptr<const OuterRing> ring = build_outer_ring(cfg);
+    const double t_ring = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string name = task == Task::statics ? "static" : task == Task::modes ? "modes" : task == Task::sweep ? "sweep" : "run";
+    echo_run(log, cfg, name, *ring);
+    log << "outer ring built in " << t_ring << " s\n";
+
+    const bool do_static = task == Task::statics || task == Task::modes || (task == Task::run && (cfg.analysis.statics || cfg.analysis.modes));
+    const bool do_modes = task == Task::modes || (task == Task::run && cfg.analysis.modes);
+    const bool do_sweep = task == Task::sweep || (task == Task::run && cfg.analysis.sweep);
+    nlohmann::json j;
+    j["command"] = name;
+    j["version"] = common::program_version();
+    j["commit"] = common::git_commit();
+    j["config"] = cfg.raw.source();
+    j["ring"] = ring->description();
+    write_effective_config(out, cfg, name);
+    if (do_static) {
+        BearingModel model(cfg, ring);
+        const StaticResult s = run_static(model);
+        write_static(out, cfg, model, s);
+        if (!o.json) print_static(std::cout, s);
+        j["static"] = static_json(model, s);
+        if (do_modes) {
+            const auto modes = solve_modes(model, s.x, cfg.analysis.max_frequency_hz);
+            write_modes(out, cfg, model, modes);
+            if (!o.json) {
+                std::cout << "\nnatural frequencies below " << cfg.analysis.max_frequency_hz
+                          << " Hz (ball modes omitted; all in modes.csv):\n";
+                print_modes(std::cout, modes, true);
+            }
+            const nlohmann::json mj = modes_json(model, modes);
+            j["speed_rpm"] = mj["speed_rpm"];
+            j["modes"] = mj["modes"];
+        }
+    }
+    if (do_sweep) {
+        const SweepResult sw = run_speed_sweep(cfg, ring, progress_printer("speed sweep"));
+        write_sweep(out, cfg, sw);
+        double total = 0.0;
+        for (const auto& p : sw.points) total += p.wall_s;
+        if (!o.json) {
+            std::cout << "\nspeed sweep: " << sw.points.size() << " speeds in " << total << " s; lubricated/dry ratios:\n";
+            std::vector<std::string> cols{"speed_rpm", "alpha_in_deg", "alpha_out_deg", "Q_in_N"};
+            for (const auto& k : sw.keys) cols.push_back(k);
+            common::Table r(cols);
+            for (const auto& p : sw.points) {
+                r.row().add(p.speed_rpm).add(deg(p.alpha_inner)).add(deg(p.alpha_outer)).add(p.force_inner);
+                for (std::size_t k = 0; k < sw.keys.size(); ++k)
+                    r.add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0);
+            }
+            std::cout << r.pretty(5);
+        }
+        j["sweep"]["keys"] = sw.keys;
+        for (const auto& p : sw.points)
+            j["sweep"]["points"].push_back({{"speed_rpm", p.speed_rpm},
+                                            {"f_lubricated_hz", p.f_lubricated},
+                                            {"f_dry_hz", p.f_dry},
+                                            {"alpha_inner_deg", deg(p.alpha_inner)},
+                                            {"alpha_outer_deg", deg(p.alpha_outer)},
+                                            {"alpha_inner_nocf_deg", deg(p.alpha_inner_nocf)},
+                                            {"load_inner_N", p.force_inner},
+                                            {"load_inner_nocf_N", p.force_inner_nocf}});
+        j["sweep"]["wall_s"] = total;
+    }
+    if (o.json) std::cout << j.dump(2) << "\n";
+    log << "results in " << out.string() << "\n";
+    return 0;
+}
+
 } // namespace
 
 int run_bearing_sim(int argc, char** argv) {
@@ -135,6 +295,19 @@ int run_bearing_sim(int argc, char** argv) {
                    "over the speed sweep, u_s, M, L, Delta_inf, dry/EHL stiffness and eq 11 damping");
     add_common(contact, contact_opts);
 
+    CommonOptions static_opts, modes_opts, sweep_opts, run_opts;
+    CLI::App* stat = app.add_subcommand("static", "static equilibrium under the operating loads: contact angles, "
+                                                  "ball loads, approaches, axial stiffness (static.csv, static.h5)");
+    add_common(stat, static_opts);
+    CLI::App* modes = app.add_subcommand("modes", "equilibrium plus undamped eigenfrequencies with mode labels at "
+                                                  "operating.shaft_speed (modes.csv, modes.h5)");
+    add_common(modes, modes_opts);
+    CLI::App* sweep = app.add_subcommand("sweep", "speed sweep: eigenfrequencies lubricated over dry, contact angles "
+                                                  "and loads with and without centrifugal force (sweep.csv, sweep.h5)");
+    add_common(sweep, sweep_opts);
+    CLI::App* run = app.add_subcommand("run", "what the config's [analysis] section asks (static, modes, sweep)");
+    add_common(run, run_opts);
+
     CLI::App* keys = app.add_subcommand("keys", "list every config key with type, unit, default, range and doc");
 
     try {
@@ -143,6 +316,10 @@ int run_bearing_sim(int argc, char** argv) {
         return app.exit(e);
     }
     if (*contact) return run_contact(contact_opts);
+    if (*stat) return run_analysis(static_opts, Task::statics);
+    if (*modes) return run_analysis(modes_opts, Task::modes);
+    if (*sweep) return run_analysis(sweep_opts, Task::sweep);
+    if (*run) return run_analysis(run_opts, Task::run);
     if (*keys) {
         std::cout << "bearing_sim config keys:\n" << bearing_schema().describe();
         return 0;

@@ -76,6 +76,25 @@ const common::ConfigSchema& bearing_schema() {
         s.real("sweep.speed_max", 12000.0, "rpm", "highest shaft speed of speed sweeps", 0.0, 1e5);
         s.integer("sweep.points", 13, "number of speeds in sweeps (evenly spaced)", 1, 10000);
 
+        s.string("ring.model", "flexible", "outer ring: flexible (FE + CMS, the paper's model) or rigid",
+                 {"flexible", "rigid"});
+        s.integer("ring.radial_elements", 4, "Q9 elements through the ring wall", 1, 64);
+        s.integer("ring.groove_elements", 8, "Q9 elements across the raceway arc", 1, 128);
+        s.integer("ring.land_elements", 5, "Q9 elements along each shoulder", 1, 64);
+        s.real("ring.land_grading", 1.5, "", "element length ratio side face / groove edge on the shoulders", 0.0,
+               100.0, true);
+        s.integer("cms.n_fourier", 8, "circumferential harmonics 0..N_f of the raceway interface functions (eqs 17-18)",
+                  1, 64);
+        s.integer("cms.n_chebyshev", 2, "Chebyshev orders 0..N_c across the groove (eqs 17-18)", 1, 16);
+        s.integer("cms.modes_per_harmonic", 0, "fixed-interface normal modes kept per harmonic and type", 0, 200);
+        s.real("cms.f_cut", 0.0, "Hz", "also keep every fixed-interface mode below this frequency (0: none)", 0.0,
+               1e7);
+
+        s.boolean("analysis.static", true, "bearing_sim run: static equilibrium");
+        s.boolean("analysis.modes", true, "bearing_sim run: eigenfrequencies at operating.shaft_speed");
+        s.boolean("analysis.sweep", true, "bearing_sim run: speed sweep (Figures 10-12)");
+        s.real("analysis.max_frequency", 20000.0, "Hz", "highest natural frequency reported", 0.0, 1e7, true);
+
         s.string("output.directory", "results/bearing", "directory for result files (created if missing)");
         return s;
     }();
@@ -192,6 +211,23 @@ BearingConfig build(common::Config cfg) {
     s.max_rpm = cfg.real("sweep.speed_max");
     s.points = static_cast<int>(cfg.integer("sweep.points"));
     if (s.max_rpm < s.min_rpm) cfg.fail("sweep.speed_max", "must be >= sweep.speed_min");
+
+    RingSettings& r = b.ring;
+    r.model = cfg.string("ring.model") == "rigid" ? RingModel::rigid : RingModel::flexible;
+    r.mesh.radial_elements = static_cast<int>(cfg.integer("ring.radial_elements"));
+    r.mesh.groove_elements = static_cast<int>(cfg.integer("ring.groove_elements"));
+    r.mesh.land_elements = static_cast<int>(cfg.integer("ring.land_elements"));
+    r.mesh.land_grading = cfg.real("ring.land_grading");
+    r.cms.n_fourier = static_cast<int>(cfg.integer("cms.n_fourier"));
+    r.cms.n_chebyshev = static_cast<int>(cfg.integer("cms.n_chebyshev"));
+    r.cms.modes_per_harmonic = static_cast<int>(cfg.integer("cms.modes_per_harmonic"));
+    r.cms.f_cut_hz = cfg.real("cms.f_cut");
+
+    AnalysisSettings& an = b.analysis;
+    an.statics = cfg.boolean("analysis.static");
+    an.modes = cfg.boolean("analysis.modes");
+    an.sweep = cfg.boolean("analysis.sweep");
+    an.max_frequency_hz = cfg.real("analysis.max_frequency");
 
     b.output_directory = cfg.string("output.directory");
     if (b.output_directory.empty()) cfg.fail("output.directory", "must not be empty");

@@ -2,6 +2,8 @@
 /// The bearing simulator's configuration: one schema (every key with unit, default, range and doc) and
 /// the validated, typed struct built from it, including the cross-key checks of impossible geometry.
 
+#include "bearing_sim/cms.hpp"
+#include "bearing_sim/ring_mesh.hpp"
 #include "common/config.hpp"
 #include "common/lubricant.hpp"
 
@@ -74,6 +76,23 @@ struct SpeedSweep {
     std::vector<double> speeds() const;
 };
 
+/// Outer-ring model selection and sizes.
+enum class RingModel { flexible, rigid };
+
+struct RingSettings {
+    RingModel model = RingModel::flexible;
+    MeshOptions mesh;  ///< cross-section mesh of the FE model
+    CmsOptions cms;    ///< CMS reduction sizes
+};
+
+/// What `bearing_sim run` does and the frequency range of the modal analyses.
+struct AnalysisSettings {
+    bool statics = true;
+    bool modes = true;
+    bool sweep = true;
+    double max_frequency_hz = 20000.0; ///< modes up to this frequency [Hz]
+};
+
 /// Validated configuration of one bearing run.
 struct BearingConfig {
     std::string name;
@@ -83,6 +102,8 @@ struct BearingConfig {
     OperatingPoint operating;
     ContactSettings contact;
     SpeedSweep sweep;
+    RingSettings ring;
+    AnalysisSettings analysis;
     std::string output_directory;
     /// The effective configuration (every key) as TOML, recorded in every output.
     std::string effective_toml;

@@ -3,5 +3,19 @@ ehlb_add_test(test_bearing_config
   SOURCES
     test_bearing_config.cpp
     test_rigid_ring.cpp
+    test_bearing_model.cpp
   LIBS bearing
   LABELS unit)
+
+# Outer ring: section, mesher, Fourier-axisymmetric FE, CMS reduction (coarse/default meshes, ~seconds).
+ehlb_add_test(test_ring
+  SOURCES
+    test_ring_fe.cpp
+    test_cms.cpp
+  LIBS bearing
+  LABELS unit)
+
+# Outer-ring study (not a test): thin-ring check, 6202 mesh convergence, CMS vs full, static load,
+# build and raceway-map timings. Run: build/<dir>/tests/bearing/ring_study
+add_executable(ring_study ring_study.cpp)
+target_link_libraries(ring_study PRIVATE bearing ehlb::options)

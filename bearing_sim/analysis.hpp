@@ -1,0 +1,55 @@
+#pragma once
+/// The bearing analyses behind the commands: outer-ring construction from the config, static equilibrium,
+/// modes at the operating speed, and the speed sweep of Figures 10-12 (eigenfrequencies lubricated over
+/// dry, contact angles and forces with and without centrifugal force).
+
+#include "bearing_sim/bearing_config.hpp"
+#include "bearing_sim/bearing_model.hpp"
+#include "bearing_sim/modal.hpp"
+#include "bearing_sim/statics.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bearing {
+
+/// Outer-ring cross-section of the configured bearing.
+RingSection ring_section_of(const BearingConfig& cfg);
+
+/// The configured outer ring (flexible CMS or rigid).
+std::shared_ptr<const OuterRing> build_outer_ring(const BearingConfig& cfg);
+
+/// Static equilibrium at operating.shaft_speed; throws common::Error if it is not found.
+StaticResult run_static(BearingModel& model);
+
+/// Stable names of ring modes ("tilting 1", "tilting 2", "axial 1", ...) by label and rank; ball modes get
+/// "ball k". Used to track modes over a sweep.
+std::vector<std::string> mode_keys(const std::vector<BearingMode>& modes);
+
+/// One speed of the sweep.
+struct SweepPoint {
+    double speed_rpm = 0.0;
+    std::vector<double> f_lubricated;   ///< per tracked mode [Hz] (0 where not found)
+    std::vector<double> f_dry;          ///< per tracked mode, dry contacts [Hz]
+    double alpha_inner = 0.0, alpha_outer = 0.0;       ///< mean contact angles, centrifugal on [rad]
+    double alpha_inner_nocf = 0.0, alpha_outer_nocf = 0.0; ///< centrifugal off [rad]
+    double force_inner = 0.0, force_outer = 0.0;       ///< mean contact forces, centrifugal on [N]
+    double force_inner_nocf = 0.0, force_outer_nocf = 0.0; ///< centrifugal off [N]
+    double alpha_dry = 0.0, force_dry = 0.0;           ///< dry, centrifugal on, mean inner [rad], [N]
+    double axial_stiffness = 0.0;                      ///< lubricated, centrifugal on [N/m]
+    double wall_s = 0.0;                               ///< time of this point [s]
+};
+
+struct SweepResult {
+    std::vector<std::string> keys;   ///< tracked modes (from the dry non-rotating bearing)
+    std::vector<SweepPoint> points;
+};
+
+/// Runs the speed sweep of the config with its contact law (lubricated) and with dry contacts.
+/// `progress(done, total)` is called after each speed (may be empty).
+SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<const OuterRing>& ring,
+                            const std::function<void(int, int)>& progress = {});
+
+} // namespace bearing

@@ -1,0 +1,116 @@
+#pragma once
+/// The structural bearing model of section 5: a rigid, fixed inner ring rotating at the shaft speed, Z balls
+/// as point masses with a radial (v) and an axial (w) DOF at prescribed angles theta_s = omega_m t +
+/// (s-1) 2 pi/Z (eqs 12-13), and the outer ring (flexible CMS or rigid) carrying the external load.
+///
+/// Contact geometry (in the plane of ball s; r radial, z axial): inner groove centre c_i = (d_i/2 + f_i D, 0),
+/// fixed; outer groove centre c_o = (d_o/2 - f_o D, 0) + (u_r, u_z), with the raceway displacement
+/// (u_r, u_z) = Psi(theta_s, z_s) q of the ring at the ball's contact point z_s; ball centre b = (d_m/2 + v, w).
+/// Approach delta = |b - c| - (f - 1/2) D, normal n = (b - c)/|b - c|. The contact forces act along n:
+/// generalised internal forces F d(delta)/dx (eqs 19-21, corrected in NOTES.md), tangent
+/// k J^T J + F G^T (I - n n^T)/l G. The contact point z_s and the contact laws' curvature (Rx depends on the
+/// contact angle) are frozen at a reference state that the statics solver updates until consistent.
+/// Sign: with the outer ring pushed to +z the outer normals point to -z; reported angles are |alpha|.
+
+#include "bearing_sim/bearing_config.hpp"
+#include "bearing_sim/outer_ring.hpp"
+#include "common/contact_law.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace bearing {
+
+/// State of one ball-raceway contact.
+struct ContactEval {
+    double approach = 0.0;      ///< delta [m]
+    double approach_rate = 0.0; ///< d(delta)/dt [m/s]
+    double force = 0.0;         ///< spring force f(delta) [N]
+    double stiffness = 0.0;     ///< df/d(delta) [N/m]
+    double damping = 0.0;       ///< contact damping c [N s/m]
+    double angle = 0.0;         ///< contact angle |alpha| [rad]
+    double sum_velocity = 0.0;  ///< u_s [m/s]
+    double M = 0.0, L = 0.0;    ///< Moes parameters of the EHL laws (0 for dry)
+    unsigned flags = 0;         ///< common::ContactFlag bits
+};
+
+/// Both contacts of one ball.
+struct BallEval {
+    double theta = 0.0; ///< ball angle [rad]
+    ContactEval inner, outer;
+};
+
+/// Evaluation options.
+struct EvalRequest {
+    Eigen::VectorXd* internal_force = nullptr; ///< f_int(x, xdot) (spring + damping + ring elastic) [N]
+    Eigen::MatrixXd* stiffness = nullptr;      ///< d f_int / dx [N/m]
+    Eigen::MatrixXd* damping = nullptr;        ///< d f_int / d xdot [N s/m]
+    std::vector<BallEval>* balls = nullptr;    ///< per-ball contact states
+};
+
+class BearingModel {
+public:
+    BearingModel(const BearingConfig& cfg, std::shared_ptr<const OuterRing> ring);
+
+    const BearingConfig& config() const { return cfg_; }
+    const OuterRing& ring() const { return *ring_; }
+    int size() const { return n_ring_ + 2 * balls_; }
+    int ring_size() const { return n_ring_; }
+    int balls() const { return balls_; }
+    /// Index of ball s's radial DOF v_s (w_s follows).
+    int ball_index(int s) const { return n_ring_ + 2 * s; }
+    /// Full mass matrix: ring block and ball masses [kg].
+    const Eigen::MatrixXd& mass() const { return mass_; }
+    double ball_mass() const { return ball_mass_; }
+
+    /// Shaft speed [rpm] (kinematics of the contact laws and the centrifugal force).
+    void set_speed(double rpm);
+    double speed_rpm() const { return speed_rpm_; }
+    /// Ball positions at time t [s]: theta_s = omega_m t + s 2 pi/Z.
+    void set_time(double t);
+    /// Switches the centrifugal force on or off (default: the config's operating.centrifugal).
+    void set_centrifugal(bool on) { centrifugal_ = on; }
+    bool centrifugal() const { return centrifugal_; }
+
+    /// Freezes the contact points and the contact laws' curvature at state x; returns the largest change of
+    /// a reference contact angle [rad].
+    double set_reference(const Eigen::VectorXd& x);
+
+    /// Evaluates the model at (x, xdot).
+    void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, const EvalRequest& req) const;
+
+    /// External force: the operating loads on the ring and the balls' centrifugal force [N].
+    Eigen::VectorXd external_force() const;
+    /// Generalised force of a unit axial ring load (its dot product with x is the mean axial raceway
+    /// displacement) [-].
+    const Eigen::VectorXd& unit_axial_load() const { return unit_axial_; }
+    /// Start for the statics: the dry rigid-ring (Harris) equilibrium under the axial load.
+    Eigen::VectorXd initial_guess() const;
+    /// Cage speed used for the ball angles [rad/s].
+    double cage_speed() const { return cage_speed_; }
+
+private:
+    BearingConfig cfg_;
+    std::shared_ptr<const OuterRing> ring_;
+    int n_ring_ = 0;
+    int balls_ = 0;
+    double ball_mass_ = 0.0;
+    Eigen::MatrixXd mass_;
+    Eigen::VectorXd unit_axial_, ring_load_;
+    double speed_rpm_ = 0.0;
+    double time_ = 0.0;
+    double cage_speed_ = 0.0;
+    bool centrifugal_ = true;
+    // geometry
+    double r_ci_ = 0.0, r_co_ = 0.0, li0_ = 0.0, lo0_ = 0.0, z0_ = 0.0;
+    // reference state per ball
+    std::vector<double> z_ref_, alpha_i_, alpha_o_, theta_;
+    std::vector<std::unique_ptr<common::ContactLaw>> law_i_, law_o_;
+    std::vector<Eigen::Matrix<double, 2, Eigen::Dynamic>> psi_;
+    double mean_alpha_ = 0.0;
+    void update_maps();
+};
+
+} // namespace bearing

@@ -1,0 +1,15 @@
+#pragma once
+/// Builds the contact law of one ball-raceway contact from the configuration (dry Hertz, the paper's EHL
+/// fits, or - once available - the interpolated EHL table), behind common::ContactLaw.
+
+#include "bearing_sim/bearing_config.hpp"
+#include "common/contact_law.hpp"
+
+#include <memory>
+
+namespace bearing {
+
+/// The configured law for a contact of Hertz geometry `g`.
+std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg, const common::HertzGeometry& g);
+
+} // namespace bearing

@@ -1,0 +1,235 @@
+#include "bearing_sim/results_io.hpp"
+
+#include "common/error.hpp"
+#include "common/hdf5_file.hpp"
+#include "common/output.hpp"
+#include "common/version.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace bearing {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+/// Refuses to write non-finite numbers into result files.
+void check_finite(const std::vector<double>& v, const std::string& what) {
+    for (double x : v)
+        if (!std::isfinite(x)) throw common::Error("refusing to write a non-finite value into " + what);
+}
+
+void write_common_attributes(common::h5::File& f, const BearingConfig& cfg, const std::string& command) {
+    f.set_attribute("/", "program", "bearing_sim " + command);
+    f.set_attribute("/", "version", common::program_version());
+    f.set_attribute("/", "git_commit", common::git_commit());
+    f.set_attribute("/", "config_file", cfg.raw.source());
+    f.set_attribute("/", "effective_config", cfg.effective_toml);
+    f.set_attribute("/", "contact_model", to_string(cfg.contact.model));
+}
+
+} // namespace
+
+std::string provenance(const BearingConfig& cfg, const std::string& command) {
+    return "bearing_sim " + command + " | version " + common::program_version() + " | commit " +
+           common::git_commit() + " | config " + cfg.raw.source();
+}
+
+void write_effective_config(const fs::path& dir, const BearingConfig& cfg, const std::string& command) {
+    common::write_text_atomic(dir / "effective_config.toml", "# " + provenance(cfg, command) + "\n" + cfg.effective_toml);
+}
+
+void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingModel& model, const StaticResult& s) {
+    common::Table t({"ball", "theta_deg", "alpha_inner_deg", "alpha_outer_deg", "Q_inner_N", "Q_outer_N",
+                     "approach_inner_m", "approach_outer_m", "k_inner_N_per_m", "k_outer_N_per_m", "u_s_m_per_s",
+                     "M_inner", "L_inner", "M_outer", "L_outer"});
+    std::vector<double> ai, ao, fi, fo, di, dout, th;
+    for (std::size_t i = 0; i < s.balls.size(); ++i) {
+        const BallEval& b = s.balls[i];
+        t.row()
+            .add(static_cast<double>(i + 1))
+            .add(deg(b.theta))
+            .add(deg(b.inner.angle))
+            .add(deg(b.outer.angle))
+            .add(b.inner.force)
+            .add(b.outer.force)
+            .add(b.inner.approach)
+            .add(b.outer.approach)
+            .add(b.inner.stiffness)
+            .add(b.outer.stiffness)
+            .add(b.inner.sum_velocity)
+            .add(b.inner.M)
+            .add(b.inner.L)
+            .add(b.outer.M)
+            .add(b.outer.L);
+        th.push_back(b.theta);
+        ai.push_back(b.inner.angle);
+        ao.push_back(b.outer.angle);
+        fi.push_back(b.inner.force);
+        fo.push_back(b.outer.force);
+        di.push_back(b.inner.approach);
+        dout.push_back(b.outer.approach);
+    }
+    const std::string header = provenance(cfg, "static") + "\nring: " + model.ring().description() +
+                               "\nspeed " + common::format_value(model.speed_rpm()) + " rpm, axial stiffness " +
+                               common::format_value(s.axial_stiffness) + " N/m";
+    common::write_text_atomic(dir / "static.csv", t.csv(header));
+
+    const std::vector<double> x(s.x.data(), s.x.data() + s.x.size());
+    for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{&x, &th, &ai, &ao, &fi, &fo, &di, &dout}) check_finite(*v, "static.h5");
+    common::TemporaryFile tmp(dir / "static.h5");
+    {
+        common::h5::File f = common::h5::File::create(tmp.path());
+        write_common_attributes(f, cfg, "static");
+        f.write("/state/x", x);
+        f.set_attribute("/state/x", "meaning", "outer-ring generalised coordinates, then (v, w) of each ball");
+        f.set_attribute("/state/x", "unit", "m");
+        f.write("/balls/theta", th);
+        f.set_attribute("/balls/theta", "unit", "rad");
+        f.write("/balls/alpha_inner", ai);
+        f.write("/balls/alpha_outer", ao);
+        f.set_attribute("/balls/alpha_inner", "unit", "rad");
+        f.set_attribute("/balls/alpha_outer", "unit", "rad");
+        f.write("/balls/load_inner", fi);
+        f.write("/balls/load_outer", fo);
+        f.set_attribute("/balls/load_inner", "unit", "N");
+        f.set_attribute("/balls/load_outer", "unit", "N");
+        f.write("/balls/approach_inner", di);
+        f.write("/balls/approach_outer", dout);
+        f.set_attribute("/balls/approach_inner", "unit", "m");
+        f.set_attribute("/balls/approach_outer", "unit", "m");
+        f.set_attribute("/", "speed_rpm", model.speed_rpm());
+        f.set_attribute("/", "axial_stiffness_N_per_m", s.axial_stiffness);
+        f.set_attribute("/", "axial_displacement_m", s.axial_displacement);
+        f.set_attribute("/", "ring_model", model.ring().description());
+        f.set_attribute("/", "newton_iterations", static_cast<std::int64_t>(s.iterations));
+        f.set_attribute("/", "residual_N", s.residual);
+    }
+    tmp.commit();
+}
+
+void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingModel& model,
+                 const std::vector<BearingMode>& modes) {
+    common::Table t({"mode", "f_hz", "label", "harmonic", "ball_energy_fraction", "ring_axial_fraction"});
+    std::vector<double> f;
+    std::string labels;
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+        t.row()
+            .add(static_cast<double>(i + 1))
+            .add(modes[i].f_hz)
+            .add(modes[i].label)
+            .add(static_cast<double>(modes[i].harmonic))
+            .add(modes[i].ball_fraction)
+            .add(modes[i].axial_fraction);
+        f.push_back(modes[i].f_hz);
+        labels += (i ? "," : "") + modes[i].label;
+    }
+    common::write_text_atomic(dir / "modes.csv", t.csv(provenance(cfg, "modes") + "\nring: " +
+                                                       model.ring().description() + "\nspeed " +
+                                                       common::format_value(model.speed_rpm()) + " rpm"));
+    check_finite(f, "modes.h5");
+    std::vector<double> shapes;
+    for (const auto& m : modes) shapes.insert(shapes.end(), m.shape.data(), m.shape.data() + m.shape.size());
+    check_finite(shapes, "modes.h5");
+    common::TemporaryFile tmp(dir / "modes.h5");
+    {
+        common::h5::File h = common::h5::File::create(tmp.path());
+        write_common_attributes(h, cfg, "modes");
+        h.write("/modes/f_hz", f);
+        h.set_attribute("/modes/f_hz", "unit", "Hz");
+        h.set_attribute("/modes/f_hz", "labels", labels);
+        h.write("/modes/shapes", shapes, {modes.size(), static_cast<std::size_t>(model.size())});
+        h.set_attribute("/modes/shapes", "meaning", "row i: mass-normalised shape of mode i (state layout of /state/x)");
+        h.set_attribute("/", "speed_rpm", model.speed_rpm());
+        h.set_attribute("/", "ring_model", model.ring().description());
+    }
+    tmp.commit();
+}
+
+void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResult& sw) {
+    std::vector<std::string> cols{"speed_rpm",       "alpha_inner_deg", "alpha_outer_deg",  "alpha_inner_nocf_deg",
+                                  "alpha_outer_nocf_deg", "alpha_dry_deg", "Q_inner_N",    "Q_outer_N",
+                                  "Q_inner_nocf_N",  "Q_outer_nocf_N",  "Q_dry_N",          "axial_stiffness_N_per_m"};
+    for (const auto& k : sw.keys) {
+        std::string c = k;
+        for (char& ch : c)
+            if (ch == ' ' || ch == '-') ch = '_';
+        cols.push_back("f_" + c + "_hz");
+        cols.push_back("f_dry_" + c + "_hz");
+        cols.push_back("ratio_" + c);
+    }
+    common::Table t(cols);
+    const std::size_t n = sw.points.size(), m = sw.keys.size();
+    std::vector<double> speed, flub(n * m), fdry(n * m), ai, ao, ain, aon, ad, qi, qo, qin, qon, qd, ka;
+    for (std::size_t i = 0; i < n; ++i) {
+        const SweepPoint& p = sw.points[i];
+        t.row()
+            .add(p.speed_rpm)
+            .add(deg(p.alpha_inner))
+            .add(deg(p.alpha_outer))
+            .add(deg(p.alpha_inner_nocf))
+            .add(deg(p.alpha_outer_nocf))
+            .add(deg(p.alpha_dry))
+            .add(p.force_inner)
+            .add(p.force_outer)
+            .add(p.force_inner_nocf)
+            .add(p.force_outer_nocf)
+            .add(p.force_dry)
+            .add(p.axial_stiffness);
+        for (std::size_t k = 0; k < m; ++k) {
+            t.add(p.f_lubricated[k]).add(p.f_dry[k]).add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0);
+            flub[i * m + k] = p.f_lubricated[k];
+            fdry[i * m + k] = p.f_dry[k];
+        }
+        speed.push_back(p.speed_rpm);
+        ai.push_back(p.alpha_inner);
+        ao.push_back(p.alpha_outer);
+        ain.push_back(p.alpha_inner_nocf);
+        aon.push_back(p.alpha_outer_nocf);
+        ad.push_back(p.alpha_dry);
+        qi.push_back(p.force_inner);
+        qo.push_back(p.force_outer);
+        qin.push_back(p.force_inner_nocf);
+        qon.push_back(p.force_outer_nocf);
+        qd.push_back(p.force_dry);
+        ka.push_back(p.axial_stiffness);
+    }
+    common::write_text_atomic(dir / "sweep.csv",
+                              t.csv(provenance(cfg, "sweep") + "\nfrequencies: lubricated (" +
+                                    to_string(cfg.contact.model) + ") and dry; ratio = lubricated/dry; 0 = mode "
+                                    "not found at that speed; angles and loads are means over the balls"));
+    for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{&speed, &flub, &fdry, &ai, &ao, &ain, &aon, &ad, &qi, &qo, &qin, &qon, &qd, &ka})
+        check_finite(*v, "sweep.h5");
+    std::string keys;
+    for (std::size_t k = 0; k < m; ++k) keys += (k ? "," : "") + sw.keys[k];
+    common::TemporaryFile tmp(dir / "sweep.h5");
+    {
+        common::h5::File h = common::h5::File::create(tmp.path());
+        write_common_attributes(h, cfg, "sweep");
+        h.write("/speed_rpm", speed);
+        h.write("/modes/f_lubricated_hz", flub, {n, m});
+        h.write("/modes/f_dry_hz", fdry, {n, m});
+        h.set_attribute("/modes/f_lubricated_hz", "keys", keys);
+        h.set_attribute("/modes/f_dry_hz", "keys", keys);
+        h.set_attribute("/modes", "note", "columns follow the 'keys' attribute; 0 = mode not found");
+        h.write("/contact/alpha_inner", ai);
+        h.write("/contact/alpha_outer", ao);
+        h.write("/contact/alpha_inner_nocf", ain);
+        h.write("/contact/alpha_outer_nocf", aon);
+        h.write("/contact/alpha_dry", ad);
+        h.write("/contact/load_inner", qi);
+        h.write("/contact/load_outer", qo);
+        h.write("/contact/load_inner_nocf", qin);
+        h.write("/contact/load_outer_nocf", qon);
+        h.write("/contact/load_dry", qd);
+        h.set_attribute("/contact", "units", "alpha_* [rad], load_* [N]; means over the balls; nocf = no centrifugal force");
+        h.write("/axial_stiffness", ka);
+        h.set_attribute("/axial_stiffness", "unit", "N/m");
+    }
+    tmp.commit();
+}
+
+} // namespace bearing

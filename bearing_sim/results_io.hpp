@@ -1,0 +1,29 @@
+#pragma once
+/// Result files of bearing_sim: CSV tables (for spreadsheets and plots) and HDF5 files (for h5py), each
+/// written atomically and carrying the effective configuration, program version and git commit.
+
+#include "bearing_sim/analysis.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace bearing {
+
+/// Provenance line "bearing_sim <command> | version | commit | config".
+std::string provenance(const BearingConfig& cfg, const std::string& command);
+
+/// static.csv (per ball) and static.h5 (state, per-ball datasets, summary attributes).
+void write_static(const std::filesystem::path& dir, const BearingConfig& cfg, const BearingModel& model,
+                  const StaticResult& s);
+
+/// modes.csv and modes.h5 (frequencies, labels, mass-normalised shapes).
+void write_modes(const std::filesystem::path& dir, const BearingConfig& cfg, const BearingModel& model,
+                 const std::vector<BearingMode>& modes);
+
+/// sweep.csv and sweep.h5 (per speed: tracked frequencies lubricated and dry, contact angles and forces).
+void write_sweep(const std::filesystem::path& dir, const BearingConfig& cfg, const SweepResult& sweep);
+
+/// effective_config.toml.
+void write_effective_config(const std::filesystem::path& dir, const BearingConfig& cfg, const std::string& command);
+
+} // namespace bearing

@@ -1,0 +1,122 @@
+#include "bearing_sim/bearing_config.hpp"
+#include "bearing_sim/bearing_model.hpp"
+#include "bearing_sim/modal.hpp"
+#include "bearing_sim/rigid_ring.hpp"
+#include "bearing_sim/statics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+using namespace bearing;
+
+namespace {
+
+BearingConfig reference(std::vector<std::string> overrides = {}) {
+    return load_bearing_config(std::string(EHLB_SOURCE_DIR) + "/configs/6202.toml", overrides);
+}
+
+RingSection section_of(const BearingConfig& c) {
+    const auto& g = c.geometry;
+    return RingSection::deep_groove_outer(g.outer_diameter, g.width, g.outer_shoulder_diameter, g.pitch_diameter,
+                                          g.ball_diameter, g.outer_conformity, g.radial_clearance);
+}
+
+std::shared_ptr<const OuterRing> rigid_ring(const BearingConfig& c) {
+    return std::make_shared<RigidOuterRing>(section_of(c), c.materials.ring_density);
+}
+
+} // namespace
+
+TEST(BearingModel, RigidRingDryStaticsEqualsHarris) {
+    const BearingConfig c = reference({"contact.model=dry", "operating.centrifugal=false"});
+    BearingModel model(c, rigid_ring(c));
+    const StaticResult s = solve_static(model);
+    ASSERT_TRUE(s.converged) << s.message;
+    const RigidAxialEquilibrium h = rigid_axial_equilibrium(c.geometry, c.materials, 60.0, 0.0, dry_approach);
+    for (const auto& b : s.balls) {
+        EXPECT_NEAR(b.inner.angle, h.contact_angle, 1e-9);
+        EXPECT_NEAR(b.outer.angle, h.contact_angle, 1e-9);
+        EXPECT_NEAR(b.inner.force, h.ball_load, 1e-7 * h.ball_load);
+        EXPECT_NEAR(b.outer.force, h.ball_load, 1e-7 * h.ball_load);
+    }
+    EXPECT_NEAR(s.axial_stiffness, h.axial_stiffness, 1e-4 * h.axial_stiffness);
+}
+
+TEST(BearingModel, JacobianMatchesFiniteDifferences) {
+    for (const char* law : {"dry", "ehl-fit"}) {
+        const BearingConfig c = reference({std::string("contact.model=") + law, "operating.shaft_speed=6000",
+                                           "operating.radial_load=20"});
+        BearingModel model(c, rigid_ring(c));
+        const StaticResult s = solve_static(model);
+        ASSERT_TRUE(s.converged) << s.message;
+        Eigen::VectorXd x = s.x;
+        for (int i = 0; i < x.size(); ++i) x(i) += 1e-8 * std::sin(1.0 + i); // off equilibrium
+        const int n = model.size();
+        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+        Eigen::MatrixXd K(n, n);
+        Eigen::VectorXd fp(n), fm(n);
+        model.evaluate(x, zero, {nullptr, &K, nullptr, nullptr});
+        double worst = 0.0;
+        for (int j = 0; j < n; ++j) {
+            const double h = 1e-10;
+            Eigen::VectorXd xp = x, xm = x;
+            xp(j) += h;
+            xm(j) -= h;
+            model.evaluate(xp, zero, {&fp, nullptr, nullptr, nullptr});
+            model.evaluate(xm, zero, {&fm, nullptr, nullptr, nullptr});
+            const Eigen::VectorXd col = (fp - fm) / (2 * h);
+            // The analytic tangent adds 1 N/m to ball DOFs (regularisation of open dry contacts).
+            Eigen::VectorXd diff = K.col(j) - col;
+            if (j >= model.ring_size()) diff(j) -= 1.0;
+            worst = std::max(worst, diff.lpNorm<Eigen::Infinity>() / K.col(j).lpNorm<Eigen::Infinity>());
+        }
+        EXPECT_LT(worst, 1e-5) << law;
+    }
+}
+
+TEST(BearingModel, RigidRingModesAndLabels) {
+    const BearingConfig c = reference({"contact.model=dry", "operating.centrifugal=false"});
+    BearingModel model(c, rigid_ring(c));
+    const StaticResult s = solve_static(model);
+    ASSERT_TRUE(s.converged);
+    const auto modes = solve_modes(model, s.x, 1e6);
+    ASSERT_EQ(modes.size(), static_cast<std::size_t>(model.size()));
+    std::map<std::string, int> count;
+    for (const auto& m : modes) count[m.label]++;
+    EXPECT_EQ(count["tilting"], 2);
+    EXPECT_EQ(count["axial"], 1);
+    EXPECT_EQ(count["radial"], 2);
+    EXPECT_EQ(count["ball"], 16);
+    // Ring modes in the order of Table 1: tilting < axial < radial. Ball modes (balls rocking across
+    // their contact line on the geometric stiffness F/l) interleave and are skipped here.
+    std::vector<std::string> ring_labels;
+    for (const auto& m : modes)
+        if (m.label != "ball") ring_labels.push_back(m.label);
+    ASSERT_EQ(ring_labels.size(), 5u);
+    EXPECT_EQ(ring_labels[0], "tilting");
+    EXPECT_EQ(ring_labels[1], "tilting");
+    EXPECT_EQ(ring_labels[2], "axial");
+    EXPECT_EQ(ring_labels[3], "radial");
+}
+
+TEST(BearingModel, AxialModeWithMasslessBallsIsRingOnAxialStiffness) {
+    // With (nearly) massless balls the axial mode is the ring mass on the statically condensed axial
+    // stiffness of the bearing: f = sqrt(K_a/m)/(2 pi).
+    const BearingConfig c =
+        reference({"contact.model=dry", "operating.centrifugal=false", "materials.ball_density=1e-3"});
+    BearingModel model(c, rigid_ring(c));
+    const StaticResult s = solve_static(model);
+    ASSERT_TRUE(s.converged);
+    const double m_ring = model.ring().mass()(2, 2);
+    const double f_axial = std::sqrt(s.axial_stiffness / m_ring) / (2 * std::numbers::pi);
+    int found = 0;
+    for (const auto& m : solve_modes(model, s.x, 1e5)) {
+        if (m.label != "axial") continue;
+        ++found;
+        EXPECT_NEAR(m.f_hz, f_axial, 1e-4 * f_axial);
+    }
+    EXPECT_EQ(found, 1);
+}
