@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
 # Newcomer's first command: install dependencies, build, and run the main job on the reference
-# 6202 bearing (configs/6202.toml). Results go to results/6202/.
+# 6202 bearing (configs/6202.toml): static equilibrium, eigenfrequencies (Table 1), the speed sweep
+# (Figures 10-12, with plots) and the rigid-ring contact report. Results go to results/6202/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
 ./scripts/build.sh release
 out=results/6202
-./build/release/bearing_sim/bearing_sim contact configs/6202.toml --out "$out"
+sim=./build/release/bearing_sim/bearing_sim
+$sim run configs/6202.toml --out "$out"
+echo
+mkdir -p "$out/contact"
+$sim contact configs/6202.toml --out "$out/contact" > "$out/contact/contact_report.txt" 2>&1 || {
+    cat "$out/contact/contact_report.txt"; exit 1; }
+/usr/bin/python3 scripts/plot_bearing.py "$out"
 echo
 echo "quickstart: results are in $(pwd)/$out"
+echo "  static.csv/.h5, modes.csv/.h5, sweep.csv/.h5, fig10-12 PNGs, contact/ (rigid-ring contact report)"

@@ -1,3 +1,4 @@
+#include "bearing_sim/analysis.hpp"
 #include "bearing_sim/bearing_config.hpp"
 #include "bearing_sim/bearing_model.hpp"
 #include "bearing_sim/modal.hpp"
@@ -119,4 +120,37 @@ TEST(BearingModel, AxialModeWithMasslessBallsIsRingOnAxialStiffness) {
         EXPECT_NEAR(m.f_hz, f_axial, 1e-4 * f_axial);
     }
     EXPECT_EQ(found, 1);
+}
+
+TEST(BearingModel, Figure10To12TrendsAt6000rpm) {
+    // Issue 4 / paper section 6.1: with EHL contacts the contact angle falls and the contact force rises
+    // with speed; the axial mode drops below its dry frequency and the tilting mode rises above it.
+    // (The paper also shows the radial and in-plane flexural modes rising; this model has them
+    // slightly below dry - see README, "Figure 10" - so they are not asserted here.)
+    const BearingConfig c = reference({"sweep.speed_min=0", "sweep.speed_max=6000", "sweep.points=3"});
+    const auto ring = build_outer_ring(c);
+    const SweepResult sw = run_speed_sweep(c, ring);
+    ASSERT_EQ(sw.points.size(), 3u);
+    const SweepPoint& p0 = sw.points[0];
+    const SweepPoint& p1 = sw.points[1];
+    const SweepPoint& p2 = sw.points[2];
+    EXPECT_LT(p1.alpha_inner_nocf, p0.alpha_inner_nocf);
+    EXPECT_LT(p2.alpha_inner_nocf, p1.alpha_inner_nocf);
+    EXPECT_GT(p1.force_inner_nocf, p0.force_inner_nocf);
+    EXPECT_GT(p2.force_inner_nocf, p1.force_inner_nocf);
+    EXPECT_LT(p2.alpha_outer, p2.alpha_outer_nocf); // centrifugal force lowers the outer contact angle
+    EXPECT_GT(p2.alpha_inner, p2.alpha_inner_nocf); // and raises the inner one
+    int checked = 0;
+    for (std::size_t k = 0; k < sw.keys.size(); ++k) {
+        const double ratio = p2.f_lubricated[k] / p2.f_dry[k];
+        if (sw.keys[k].rfind("axial", 0) == 0) {
+            EXPECT_LT(ratio, 0.97) << sw.keys[k];
+            ++checked;
+        }
+        if (sw.keys[k].rfind("tilting", 0) == 0) {
+            EXPECT_GT(ratio, 1.02) << sw.keys[k];
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 3);
 }

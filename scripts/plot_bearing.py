@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Plots of a bearing_sim speed sweep (sweep.h5): the paper's Figures 10-12.
+
+usage: scripts/plot_bearing.py RESULTS_DIR [--out DIR]
+
+Writes fig10_frequency_ratio.png (eigenfrequencies lubricated over dry vs shaft speed),
+fig11_contact_angle.png and fig12_contact_force.png (with and without centrifugal force).
+"""
+import argparse
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results", help="directory with sweep.h5 (bearing_sim sweep/run output)")
+    ap.add_argument("--out", help="directory for the PNGs (default: RESULTS)")
+    a = ap.parse_args()
+    path = os.path.join(a.results, "sweep.h5")
+    if not os.path.exists(path):
+        sys.exit(f"plot_bearing: {path} not found (run bearing_sim sweep first)")
+    out = a.out or a.results
+    os.makedirs(out, exist_ok=True)
+    with h5py.File(path, "r") as f:
+        speed = f["/speed_rpm"][()]
+        keys = f["/modes/f_lubricated_hz"].attrs["keys"]
+        keys = keys.decode() if isinstance(keys, bytes) else keys
+        keys = keys.split(",")
+        flub = f["/modes/f_lubricated_hz"][()]
+        fdry = f["/modes/f_dry_hz"][()]
+        c = {k: f["/contact/" + k][()] for k in f["/contact"].keys()}
+        model = f.attrs["contact_model"]
+        model = model.decode() if isinstance(model, bytes) else model
+
+    # Figure 10: one curve per distinct mode (degenerate pairs share a curve).
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    seen = set()
+    for j, k in enumerate(keys):
+        label = k.rsplit(" ", 1)[0]
+        f0 = fdry[0, j]
+        if f0 <= 0:
+            continue
+        tag = (label, round(f0, 0))
+        if tag in seen:
+            continue
+        seen.add(tag)
+        ok = (fdry[:, j] > 0) & (flub[:, j] > 0)
+        ax.plot(speed[ok], flub[ok, j] / fdry[ok, j], marker="o", ms=3, label=f"{label} ({f0/1e3:.2f} kHz)")
+    ax.axhline(1.0, color="k", lw=0.5)
+    ax.set_xlabel("shaft speed [rpm]")
+    ax.set_ylabel("eigenfrequency lubricated / dry [-]")
+    ax.set_title(f"Figure 10: eigenfrequencies vs speed ({model} contacts)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig10_frequency_ratio.png"), dpi=130)
+
+    deg = 180.0 / np.pi
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.plot(speed, c["alpha_inner_nocf"] * deg, "b-", label="inner, no centrifugal")
+    ax.plot(speed, c["alpha_outer_nocf"] * deg, "r-", label="outer, no centrifugal")
+    ax.plot(speed, c["alpha_inner"] * deg, "b--", label="inner, centrifugal")
+    ax.plot(speed, c["alpha_outer"] * deg, "r--", label="outer, centrifugal")
+    ax.plot(speed, c["alpha_dry"] * deg, "k:", label="dry contacts (inner)")
+    ax.set_xlabel("shaft speed [rpm]")
+    ax.set_ylabel("contact angle [deg]")
+    ax.set_title("Figure 11: contact angle vs speed")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig11_contact_angle.png"), dpi=130)
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.plot(speed, c["load_inner_nocf"], "b-", label="inner, no centrifugal")
+    ax.plot(speed, c["load_outer_nocf"], "r-", label="outer, no centrifugal")
+    ax.plot(speed, c["load_inner"], "b--", label="inner, centrifugal")
+    ax.plot(speed, c["load_outer"], "r--", label="outer, centrifugal")
+    ax.plot(speed, c["load_dry"], "k:", label="dry contacts (inner)")
+    ax.set_xlabel("shaft speed [rpm]")
+    ax.set_ylabel("contact force [N]")
+    ax.set_title("Figure 12: contact force vs speed")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig12_contact_force.png"), dpi=130)
+    print(f"plot_bearing: wrote fig10_frequency_ratio.png, fig11_contact_angle.png, fig12_contact_force.png in {out}")
+
+
+if __name__ == "__main__":
+    main()
