@@ -85,8 +85,8 @@ const common::ConfigSchema& bearing_schema() {
                100.0, true);
         s.integer("cms.n_fourier", 8, "circumferential harmonics 0..N_f of the raceway interface functions (eqs 17-18)",
                   1, 64);
-        s.integer("cms.n_chebyshev", 2, "Chebyshev orders 0..N_c across the groove (eqs 17-18)", 1, 16);
-        s.integer("cms.modes_per_harmonic", 0, "fixed-interface normal modes kept per harmonic and type", 0, 200);
+        s.integer("cms.n_chebyshev", 1, "Chebyshev orders 0..N_c across the groove (eqs 17-18)", 1, 16);
+        s.integer("cms.modes_per_harmonic", 2, "fixed-interface normal modes kept per harmonic and type", 0, 200);
         s.real("cms.f_cut", 0.0, "Hz", "also keep every fixed-interface mode below this frequency (0: none)", 0.0,
                1e7);
 

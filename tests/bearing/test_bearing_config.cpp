@@ -30,7 +30,7 @@ TEST(BearingConfig, ReferenceBearingLoads) {
     EXPECT_NEAR(c.geometry.outer_groove_diameter(), 25e-3 + 5.953e-3 + 5e-6, 1e-15);
     // free contact angle: cos a0 = 1 - P_d/(2 (f_i + f_o - 1) D)
     EXPECT_NEAR(std::cos(c.geometry.free_contact_angle()), 1.0 - 10e-6 / (2 * 0.05 * 5.953e-3), 1e-14);
-    EXPECT_EQ(c.sweep.speeds().size(), 13u);
+    EXPECT_EQ(c.sweep.speeds().size(), 25u);
     EXPECT_DOUBLE_EQ(c.sweep.speeds().back(), 12000.0);
     EXPECT_NE(c.effective_toml.find("axial_load = 60.0"), std::string::npos);
 }

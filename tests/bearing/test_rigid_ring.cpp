@@ -78,7 +78,7 @@ TEST(RigidRing, LubricationLowersTheContactAngle) {
     // load rises (F_a = Z Q sin alpha).
     const BearingConfig c = reference();
     const ContactAnalysis a = run_contact_analysis(c);
-    ASSERT_EQ(a.rows.size(), 2u * 12u);
+    ASSERT_EQ(a.rows.size(), 2u * 24u); // 25 speeds, 0 rpm skipped
     double prev_alpha = a.dry.contact_angle;
     for (std::size_t i = 0; i < a.rows.size(); i += 2) {
         EXPECT_LT(a.rows[i].alpha_ehl, prev_alpha) << a.rows[i].speed_rpm;
