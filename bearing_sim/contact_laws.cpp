@@ -1,8 +1,23 @@
 #include "bearing_sim/contact_laws.hpp"
 
 #include "common/error.hpp"
+#include "common/table_contact_law.hpp"
+
+#include <map>
+#include <mutex>
 
 namespace bearing {
+
+std::shared_ptr<const common::EhlTableSource> table_source(const std::string& path) {
+    // One load per table file, shared by every contact of every model that uses it.
+    static std::mutex mutex;
+    static std::map<std::string, std::weak_ptr<const common::EhlTableSource>> cache;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (auto p = cache[path].lock()) return p;
+    auto p = std::make_shared<const common::EhlTableSource>(path);
+    cache[path] = p;
+    return p;
+}
 
 std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg, const common::HertzGeometry& g) {
     switch (cfg.contact.model) {
@@ -12,10 +27,13 @@ std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg, c
                                                    cfg.contact.damping == ContactDamping::eq11
                                                        ? common::DampingModel::eq11_fit
                                                        : common::DampingModel::none);
-    case ContactModel::ehl_table:
-        throw common::Error(cfg.raw.where("contact.model") +
-                            ": contact.model = \"ehl-table\": the table contact law is not available in this build "
-                            "yet (issue 5); use ehl-fit");
+    case ContactModel::ehl_table: {
+        using D = common::TableContactLaw::Damping;
+        const D d = cfg.contact.damping == ContactDamping::table  ? D::table
+                    : cfg.contact.damping == ContactDamping::eq11 ? D::eq11
+                                                                  : D::none;
+        return std::make_unique<common::TableContactLaw>(g, cfg.lubricant, table_source(cfg.contact.table_path), d);
+    }
     }
     throw common::Error("contact.model: unknown model");
 }

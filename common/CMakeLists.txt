@@ -12,6 +12,10 @@ add_library(common
   config.cpp
   hdf5_file.cpp
   output.cpp
+  interpolation.cpp
+  ehl_table.cpp
+  table_interpolator.cpp
+  table_contact_law.cpp
   ${EHLB_VERSION_CPP})
 set_source_files_properties(${EHLB_VERSION_CPP} PROPERTIES GENERATED TRUE)
 add_dependencies(common ehlb_version_info)

@@ -4,6 +4,10 @@
 #include "bearing_sim/modal.hpp"
 #include "bearing_sim/rigid_ring.hpp"
 #include "bearing_sim/statics.hpp"
+#include "common/ehl_fits.hpp"
+#include "common/ehl_table.hpp"
+
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -153,4 +157,38 @@ TEST(BearingModel, Figure10To12TrendsAt6000rpm) {
         }
     }
     EXPECT_EQ(checked, 3);
+}
+
+TEST(BearingModel, TableContactLawMatchesFitLawWithAFitTable) {
+    // A table filled from the paper's fits on the default axes must reproduce the ehl-fit bearing
+    // (differences: interpolation in M, L, ln kappa; the fits' kink at kappa = 0.22 is smoothed).
+    std::vector<double> M, L{0, 1, 2.5, 5, 7.5, 10, 15, 20, 25}, K;
+    for (int i = 0; i < 31; ++i) M.push_back(5.0 * std::pow(2e4 / 5.0, i / 30.0));
+    for (int i = 0; i < 7; ++i) K.push_back(0.05 * std::pow(20.0, i / 6.0));
+    common::EhlTable t(M, L, K);
+    for (std::size_t ik = 0; ik < K.size(); ++ik)
+        for (std::size_t iL = 0; iL < L.size(); ++iL)
+            for (std::size_t iM = 0; iM < M.size(); ++iM) {
+                const std::size_t i = t.index(ik, iL, iM);
+                t.delta_inf[i] = common::delta_inf_fit(M[iM], L[iL], K[ik], common::MRange::power_law).value;
+                t.status[i] = 0;
+            }
+    t.meta.grid = 0;
+    t.meta.viscosity = "fit";
+    const std::filesystem::path p = std::filesystem::temp_directory_path() / "ehlb_fit_table.h5";
+    t.write(p);
+    const BearingConfig cf = reference({"operating.shaft_speed=6000"});
+    const BearingConfig ct = reference({"operating.shaft_speed=6000", "contact.model=ehl-table",
+                                        "contact.table=" + p.string(), "contact.damping=eq11"});
+    BearingModel mf(cf, rigid_ring(cf));
+    BearingModel mt(ct, rigid_ring(ct));
+    const StaticResult sf = solve_static(mf);
+    const StaticResult st = solve_static(mt);
+    ASSERT_TRUE(sf.converged && st.converged) << st.message;
+    for (std::size_t s = 0; s < sf.balls.size(); ++s) {
+        EXPECT_NEAR(st.balls[s].inner.angle, sf.balls[s].inner.angle, 0.02 * std::numbers::pi / 180);
+        EXPECT_NEAR(st.balls[s].inner.force, sf.balls[s].inner.force, 0.002 * sf.balls[s].inner.force);
+        EXPECT_NEAR(st.balls[s].inner.stiffness, sf.balls[s].inner.stiffness, 0.01 * sf.balls[s].inner.stiffness);
+        EXPECT_NEAR(st.balls[s].inner.damping, sf.balls[s].inner.damping, 0.005 * sf.balls[s].inner.damping);
+    }
 }

@@ -8,5 +8,6 @@ ehlb_add_test(test_common
     test_contact_law.cpp
     test_config.cpp
     test_hdf5.cpp
+    test_ehl_table.cpp
   LIBS common
   LABELS unit)

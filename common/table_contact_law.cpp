@@ -1,0 +1,82 @@
+#include "common/table_contact_law.hpp"
+
+#include "common/ehl_spring.hpp"
+#include "common/error.hpp"
+#include "common/moes.hpp"
+
+#include <cmath>
+
+namespace common {
+
+EhlTableSource::EhlTableSource(const std::filesystem::path& path, TableRangePolicy policy)
+    : EhlTableSource(EhlTable::read(path), policy) {
+    path_ = path.string();
+}
+
+EhlTableSource::EhlTableSource(EhlTable table, TableRangePolicy policy) : table_(std::move(table)) {
+    if (table_.converged_count() == 0) throw Error("EHL table has no converged case");
+    delta_inf_ = TableField(table_, table_.delta_inf, table_.status, TableField::Kind::approach, "delta_inf", policy);
+    if (table_.damping) {
+        damping_ = TableField(table_, table_.damping->C, table_.damping->status, TableField::Kind::power, "damping C",
+                              policy);
+        has_damping_ = true;
+    }
+}
+
+TableContactLaw::TableContactLaw(const HertzGeometry& g, const Lubricant& lub,
+                                 std::shared_ptr<const EhlTableSource> source, Damping damping)
+    : g_(g), lub_(lub), source_(std::move(source)), damping_(damping) {
+    validate(lub_);
+    if (!source_) throw Error("table contact law: no table");
+}
+
+ContactResponse TableContactLaw::evaluate(double delta, double delta_rate, double u_s) const {
+    require_finite("approach", delta, "m");
+    require_finite("approach rate", delta_rate, "m/s");
+    require_non_negative("u_s", u_s, "m/s");
+    if (u_s == 0.0) {
+        ContactResponse r = DryHertzLaw(g_).evaluate(delta, delta_rate, u_s);
+        r.flags |= contact_flag_dry_no_speed;
+        return r;
+    }
+    const MoesParameters unit = moes_parameters(1.0, g_.e_prime, g_.Rx, lub_.eta0, lub_.alpha, u_s);
+    const double L = unit.L;
+    const double kappa = g_.kappa;
+    const TableField& field = source_->delta_inf();
+    unsigned flags = 0;
+    auto source = [&](double M) {
+        const TableSample s = field.evaluate(M, L, kappa);
+        return DeltaInfSample{s.value, s.dlnM};
+    };
+    const SpringSolution s = solve_ehl_spring(delta, unit.M, g_.k_hertz, source);
+    flags |= field.evaluate(s.M, L, kappa).flags;
+    ContactResponse r;
+    r.force = s.force;
+    r.stiffness = s.stiffness;
+    r.M = s.M;
+    r.L = L;
+    if (damping_ != Damping::none) {
+        double C = 0.0;
+        const TableField* dfield = damping_ == Damping::table ? source_->damping() : nullptr;
+        if (dfield && dfield->covers(s.M, L, kappa)) {
+            C = dfield->evaluate(s.M, L, kappa).value;
+        } else {
+            C = damping_fit(s.M, L, MRange::power_law).value;
+            if (damping_ == Damping::table) flags |= contact_flag_damping_fallback;
+            if (kappa < 1.0) flags |= contact_flag_damping_noncircular;
+        }
+        r.damping = damping_dimensional(g_, s.force, u_s, C);
+    }
+    r.flags = flags;
+    return r;
+}
+
+double TableContactLaw::approach_from_load(double load, double u_s) const {
+    require_positive("load", load, "N");
+    const double c = hertz_approach_from_load(g_, load);
+    if (u_s == 0.0) return c;
+    const MoesParameters mp = moes_parameters(load, g_.e_prime, g_.Rx, lub_.eta0, lub_.alpha, u_s);
+    return source_->delta_inf().evaluate(mp.M, mp.L, g_.kappa).value * c;
+}
+
+} // namespace common

@@ -1,0 +1,236 @@
+#include "common/table_interpolator.hpp"
+
+#include "common/contact_law.hpp"
+#include "common/error.hpp"
+#include "common/interpolation.hpp"
+
+#include <cmath>
+
+namespace common {
+
+namespace {
+constexpr std::int32_t ok_status = static_cast<std::int32_t>(table::CaseStatus::converged);
+}
+
+TableField::TableField(const EhlTable& t, const std::vector<double>& values, const std::vector<std::int32_t>& status,
+                       Kind kind, std::string name, TableRangePolicy policy)
+    : kind_(kind), name_(std::move(name)), policy_(policy) {
+    if (values.size() != t.size() || status.size() != t.size())
+        throw Error("table field " + name_ + ": size does not match the axes");
+    for (double m : t.M()) lnM_.push_back(std::log(m));
+    L_ = t.L();
+    for (double k : t.kappa()) lnk_.push_back(std::log(k));
+    M_min_ = t.M().front();
+    M_max_ = t.M().back();
+    const std::size_t nM = t.M().size();
+    lines_.resize(t.kappa().size() * t.L().size());
+    for (std::size_t ik = 0; ik < t.kappa().size(); ++ik) {
+        for (std::size_t iL = 0; iL < t.L().size(); ++iL) {
+            Line& ln = lines_[ik * t.L().size() + iL];
+            ln.y.resize(nM);
+            ln.slope.assign(nM, 0.0);
+            ln.valid.assign(nM, 0);
+            ln.log1m = kind_ == Kind::approach;
+            for (std::size_t m = 0; m < nM; ++m) {
+                const std::size_t i = t.index(ik, iL, m);
+                ln.valid[m] = status[i] == ok_status && std::isfinite(values[i]);
+                if (ln.valid[m] && kind_ == Kind::approach && !(values[i] < 1.0)) ln.log1m = false;
+            }
+            for (std::size_t m = 0; m < nM; ++m) {
+                const double v = values[t.index(ik, iL, m)];
+                if (kind_ == Kind::power) {
+                    ln.valid[m] = ln.valid[m] && v > 0.0;
+                    ln.y[m] = ln.valid[m] ? std::log(v) : 0.0;
+                } else if (ln.log1m) {
+                    ln.y[m] = ln.valid[m] ? std::log(1.0 - v) : 0.0;
+                } else {
+                    ln.y[m] = ln.valid[m] ? v : 0.0;
+                }
+            }
+            // PCHIP slopes on each run of valid nodes.
+            std::size_t a = 0;
+            while (a < nM) {
+                if (!ln.valid[a]) {
+                    ++a;
+                    continue;
+                }
+                std::size_t b = a;
+                while (b + 1 < nM && ln.valid[b + 1]) ++b;
+                if (b > a)
+                    pchip_slopes(std::span<const double>(lnM_).subspan(a, b - a + 1),
+                                 std::span<const double>(ln.y).subspan(a, b - a + 1),
+                                 std::span<double>(ln.slope).subspan(a, b - a + 1));
+                a = b + 1;
+            }
+            // Power-law tails from the two end nodes, joined C1.
+            auto tail = [&](std::size_t i0, std::size_t i1, double& ta, double& tb) {
+                if (nM < 2 || !ln.valid[i0] || !ln.valid[i1]) return false;
+                double y0 = ln.y[i0], y1 = ln.y[i1];
+                if (kind_ == Kind::approach && !ln.log1m) {
+                    if (!(y0 < 1.0 && y1 < 1.0)) return false;
+                    y0 = std::log(1.0 - y0);
+                    y1 = std::log(1.0 - y1);
+                }
+                tb = (y1 - y0) / (lnM_[i1] - lnM_[i0]);
+                ta = y1 - tb * lnM_[i1];
+                return std::isfinite(ta) && std::isfinite(tb);
+            };
+            if (nM >= 2) {
+                ln.upper_ok = tail(nM - 2, nM - 1, ln.upper_a, ln.upper_b);
+                ln.lower_ok = tail(1, 0, ln.lower_a, ln.lower_b);
+                // Matching end slopes make the join C1.
+                const bool linear_y = kind_ == Kind::approach && !ln.log1m;
+                if (ln.upper_ok) ln.slope[nM - 1] = linear_y ? -ln.upper_b * (1.0 - ln.y[nM - 1]) : ln.upper_b;
+                if (ln.lower_ok) ln.slope[0] = linear_y ? -ln.lower_b * (1.0 - ln.y[0]) : ln.lower_b;
+            }
+        }
+    }
+}
+
+TableSample TableField::line_value(const Line& ln, double lnM, std::size_t, std::size_t, bool& ok) const {
+    TableSample s;
+    const std::size_t nM = lnM_.size();
+    auto from_tail = [&](double a, double b) {
+        const double y = a + b * lnM;
+        if (kind_ == Kind::approach) {
+            const double pm = std::exp(y);
+            s.value = 1.0 - pm;
+            s.dlnM = -b * pm;
+        } else {
+            s.value = std::exp(y);
+            s.dlnM = b * s.value;
+        }
+    };
+    if (nM == 1 || lnM > lnM_.back()) {
+        if (!ln.upper_ok) {
+            ok = false;
+            return s;
+        }
+        from_tail(ln.upper_a, ln.upper_b);
+        s.flags |= contact_flag_M_above_fit;
+        return s;
+    }
+    if (lnM < lnM_.front()) {
+        if (!ln.lower_ok) {
+            ok = false;
+            return s;
+        }
+        from_tail(ln.lower_a, ln.lower_b);
+        s.flags |= contact_flag_M_below_fit;
+        return s;
+    }
+    const int j = find_interval(lnM_, lnM);
+    if (!ln.valid[j] || !ln.valid[j + 1]) {
+        ok = false;
+        return s;
+    }
+    const HermiteSample h =
+        hermite_segment(lnM_[j], lnM_[j + 1], ln.y[j], ln.y[j + 1], ln.slope[j], ln.slope[j + 1], lnM);
+    if (kind_ == Kind::power) {
+        s.value = std::exp(h.value);
+        s.dlnM = h.derivative * s.value;
+    } else if (ln.log1m) {
+        const double pm = std::exp(h.value);
+        s.value = 1.0 - pm;
+        s.dlnM = -h.derivative * pm;
+    } else {
+        s.value = h.value;
+        s.dlnM = h.derivative;
+    }
+    return s;
+}
+
+TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok_out) const {
+    require_positive("M", M);
+    require_finite("L", L);
+    require_positive("kappa", kappa);
+    const bool strict = ok_out == nullptr;
+    auto range = [&](const char* name, double v, double lo, double hi, bool clamp) {
+        const double tol = 1e-9 * std::max(1.0, std::fabs(hi));
+        if (v < lo - tol || v > hi + tol) {
+            if (!clamp) require_range(std::string(name) + " (table " + name_ + " range)", v, lo, hi);
+        }
+        return std::min(std::max(v, lo), hi);
+    };
+    const double Lc = range("L", L, L_.front(), L_.back(), policy_.clamp_L);
+    const double lnk = std::log(range("kappa", kappa, std::exp(lnk_.front()), std::exp(lnk_.back()), policy_.clamp_kappa));
+    const HermiteWeights wL = hermite_weights(L_, Lc);
+    const HermiteWeights wk = hermite_weights(lnk_, lnk);
+    const double lnM = std::log(M);
+    TableSample out;
+    // Combine the lines across L and kappa in the transformed space (ln C; ln(1 - Delta_inf) when every line
+    // of the stencil allows it), else on Delta_inf itself.
+    struct Used {
+        const Line* line;
+        double w;
+        std::size_t ik, iL;
+    };
+    Used used[16];
+    int n_used = 0;
+    bool all_log1m = true;
+    for (int a = 0; a < wk.count; ++a) {
+        for (int b = 0; b < wL.count; ++b) {
+            const double w = wk.w[a] * wL.w[b];
+            if (w == 0.0) continue;
+            const std::size_t ik = static_cast<std::size_t>(wk.first + a);
+            const std::size_t iL = static_cast<std::size_t>(wL.first + b);
+            const Line& line = lines_[ik * L_.size() + iL];
+            used[n_used++] = {&line, w, ik, iL};
+            all_log1m = all_log1m && line.log1m;
+        }
+    }
+    double acc = 0.0, dacc = 0.0;
+    for (int u = 0; u < n_used; ++u) {
+        bool ok = true;
+        const TableSample s = line_value(*used[u].line, lnM, used[u].ik, used[u].iL, ok);
+        if (!ok) {
+            if (!strict) {
+                *ok_out = false;
+                return out;
+            }
+            throw Error("table " + name_ + ": no valid data near M = " + format_value(M) + " on the line L = " +
+                        format_value(L_[used[u].iL]) + ", kappa = " + format_value(std::exp(lnk_[used[u].ik])) +
+                        " (a case there did not converge, or the M tail cannot be fitted)");
+        }
+        out.flags |= s.flags;
+        const double w = used[u].w;
+        if (kind_ == Kind::power) {
+            acc += w * std::log(s.value);
+            dacc += w * s.dlnM / s.value;
+        } else if (all_log1m) {
+            const double pm = 1.0 - s.value;
+            acc += w * std::log(pm);
+            dacc += w * (-s.dlnM / pm);
+        } else {
+            acc += w * s.value;
+            dacc += w * s.dlnM;
+        }
+    }
+    if (kind_ == Kind::power) {
+        out.value = std::exp(acc);
+        out.dlnM = dacc * out.value;
+    } else if (all_log1m) {
+        const double pm = std::exp(acc);
+        out.value = 1.0 - pm;
+        out.dlnM = -dacc * pm;
+    } else {
+        out.value = acc;
+        out.dlnM = dacc;
+    }
+    if (ok_out) *ok_out = true;
+    return out;
+}
+
+TableSample TableField::evaluate(double M, double L, double kappa) const { return evaluate_impl(M, L, kappa, nullptr); }
+
+bool TableField::covers(double M, double L, double kappa) const {
+    bool ok = false;
+    try {
+        evaluate_impl(M, L, kappa, &ok);
+    } catch (const Error&) {
+        return false;
+    }
+    return ok;
+}
+
+} // namespace common

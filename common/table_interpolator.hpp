@@ -1,0 +1,70 @@
+#pragma once
+/// Smooth interpolation of EHL table fields in (ln M, L, ln kappa) (issue 5, item 6):
+/// monotone-preserving PCHIP along ln M (C1), C1 cubic Hermite with three-point slopes along L and
+/// ln kappa (linear in the data, so d/d ln M is exact). Along M, Delta_inf is interpolated as
+/// ln(1 - Delta_inf) (exactly linear in ln M for the paper's form 1 - p M^q) wherever the line has
+/// Delta_inf < 1, else as is; the damping as ln C. Beyond the tabulated M range the line is continued
+/// by the power law through its two end points (1 - p M^q, resp. C = r M^s), joined C1 and flagged. Outside the L or kappa range: an
+/// error, unless clamping is requested. Cases that did not converge are never used: a query that needs
+/// one throws, naming the case.
+
+#include "common/ehl_table.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace common {
+
+/// What to do outside the tabulated L and kappa ranges.
+struct TableRangePolicy {
+    bool clamp_L = false;     ///< clamp L to the table range instead of throwing
+    bool clamp_kappa = false; ///< clamp kappa to the table range instead of throwing
+};
+
+/// An interpolated value and how it was obtained.
+struct TableSample {
+    double value = 0.0; ///< field value [-]
+    double dlnM = 0.0;  ///< d value / d ln M [-]
+    unsigned flags = 0; ///< common::ContactFlag bits: M below / above the table
+};
+
+/// One field of a table (values on the (kappa, L, M) grid with a validity mask).
+class TableField {
+public:
+    /// Tail form beyond the M range.
+    enum class Kind {
+        approach, ///< Delta_inf: tails 1 - p M^q, interpolated as is
+        power,    ///< positive field interpolated as ln(value): tails r M^s
+    };
+    TableField() = default;
+    TableField(const EhlTable& t, const std::vector<double>& values, const std::vector<std::int32_t>& status, Kind kind,
+               std::string name, TableRangePolicy policy = {});
+
+    TableSample evaluate(double M, double L, double kappa) const;
+    const std::string& name() const { return name_; }
+    /// True if every case of the stencil of (M, L, kappa) is valid (no throw).
+    bool covers(double M, double L, double kappa) const;
+
+private:
+    struct Line {
+        std::vector<double> y;     ///< (transformed) values along ln M
+        std::vector<double> slope; ///< PCHIP slopes (within valid runs)
+        std::vector<char> valid;
+        bool log1m = false;        ///< approach lines: y = ln(1 - Delta_inf)
+        // tails: y = a + b lnM in transformed space of the tail (approach: ln(1 - y) = ln p + q lnM)
+        bool lower_ok = false, upper_ok = false;
+        double lower_a = 0, lower_b = 0, upper_a = 0, upper_b = 0;
+    };
+    TableSample line_value(const Line& line, double lnM, std::size_t ik, std::size_t iL, bool& ok) const;
+    TableSample evaluate_impl(double M, double L, double kappa, bool* ok) const;
+
+    Kind kind_ = Kind::approach;
+    std::string name_;
+    TableRangePolicy policy_;
+    std::vector<double> lnM_, L_, lnk_;
+    std::vector<Line> lines_; ///< index ik * nL + iL
+    double M_min_ = 0, M_max_ = 0;
+};
+
+} // namespace common

@@ -1,0 +1,288 @@
+#include "common/contact_law.hpp"
+#include "common/ehl_spring.hpp"
+#include "common/moes.hpp"
+#include "common/ehl_fits.hpp"
+#include "common/ehl_table.hpp"
+#include "common/error.hpp"
+#include "common/hdf5_file.hpp"
+#include "common/interpolation.hpp"
+#include "common/output.hpp"
+#include "common/table_contact_law.hpp"
+#include "common/table_interpolator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace common;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<double> logspace(double a, double b, int n) {
+    std::vector<double> v;
+    for (int i = 0; i < n; ++i) v.push_back(a * std::pow(b / a, static_cast<double>(i) / (n - 1)));
+    return v;
+}
+
+/// A table filled from the paper's fits (an analytic stand-in for solver output).
+EhlTable fit_table(int nM = 31) {
+    EhlTable t(logspace(5, 2e4, nM), {0, 1, 2.5, 5, 7.5, 10, 15, 20, 25}, logspace(0.05, 1.0, 7));
+    for (std::size_t ik = 0; ik < t.kappa().size(); ++ik)
+        for (std::size_t iL = 0; iL < t.L().size(); ++iL)
+            for (std::size_t iM = 0; iM < t.M().size(); ++iM) {
+                const std::size_t i = t.index(ik, iL, iM);
+                t.delta_inf[i] = delta_inf_fit(t.M()[iM], t.L()[iL], t.kappa()[ik], MRange::power_law).value;
+                t.hc[i] = 1.0 - t.delta_inf[i];
+                t.hmin[i] = 0.7 * t.hc[i];
+                t.pmax[i] = 1.1;
+                t.status[i] = 0;
+            }
+    t.meta.grid = 129;
+    t.meta.viscosity = "roelands";
+    t.meta.density = "dowson-higginson";
+    t.meta.z = 0.67;
+    t.meta.p0 = 1.96e8;
+    t.meta.alpha_ref = 1e-8;
+    t.meta.sweep_config = "[axes]\n";
+    return t;
+}
+
+/// A smooth stand-in for solver output: the eq 6 form with a smooth kappa dependence,
+/// Delta = 1 - p(L) kappa^-0.7 M^q(L).
+double smooth_delta(double M, double L, double kappa, double* dlnM = nullptr) {
+    const PowerLaw pl = delta_inf_fit_kappa_1(L);
+    const double pm = pl.p * std::pow(kappa, -0.7) * std::pow(M, pl.q);
+    if (dlnM) *dlnM = -pl.q * pm;
+    return 1.0 - pm;
+}
+
+EhlTable smooth_table(int nM = 31) {
+    EhlTable t = fit_table(nM);
+    for (std::size_t ik = 0; ik < t.kappa().size(); ++ik)
+        for (std::size_t iL = 0; iL < t.L().size(); ++iL)
+            for (std::size_t iM = 0; iM < t.M().size(); ++iM)
+                t.delta_inf[t.index(ik, iL, iM)] = smooth_delta(t.M()[iM], t.L()[iL], t.kappa()[ik]);
+    return t;
+}
+
+fs::path temp(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / "ehlb_test_table";
+    fs::create_directories(d);
+    return d / name;
+}
+
+} // namespace
+
+TEST(Interpolation, HermiteWeightsReproduceCubicsAndAreC1) {
+    const std::vector<double> x{0.0, 0.7, 1.5, 3.0, 3.4, 5.0};
+    // Three-point slopes are exact for quadratics, so the Hermite interpolant reproduces them.
+    auto f = [](double t) { return 1.0 - 2.0 * t + 0.5 * t * t; };
+    std::vector<double> y;
+    for (double t : x) y.push_back(f(t));
+    for (double t = 0.0; t <= 5.0; t += 0.173) {
+        const HermiteWeights w = hermite_weights(x, t);
+        double v = 0.0, sum = 0.0;
+        for (int k = 0; k < w.count; ++k) {
+            v += w.w[k] * y[w.first + k];
+            sum += w.w[k];
+        }
+        EXPECT_NEAR(v, f(t), 1e-12) << t;
+        EXPECT_NEAR(sum, 1.0, 1e-12);
+    }
+}
+
+TEST(Interpolation, PchipIsMonotone) {
+    const std::vector<double> x{0, 1, 2, 3, 4, 5};
+    const std::vector<double> y{0, 0.1, 0.11, 0.9, 0.95, 1.0};
+    std::vector<double> d(6);
+    pchip_slopes(x, y, d);
+    double prev = -1.0;
+    for (double t = 0.0; t <= 5.0; t += 0.01) {
+        const int j = find_interval(x, t);
+        const double v = hermite_segment(x[j], x[j + 1], y[j], y[j + 1], d[j], d[j + 1], t).value;
+        EXPECT_GE(v, prev - 1e-15);
+        prev = v;
+    }
+}
+
+TEST(EhlTable, SchemaRoundTrip) {
+    EhlTable t = fit_table(8);
+    t.status[3] = 2;
+    t.delta_inf[3] = NAN; // a failed case may hold garbage: written as 0 with its status
+    TableDamping d;
+    d.omega = 5.13;
+    d.C.assign(t.size(), 0.01);
+    d.status.assign(t.size(), 0);
+    d.numerical_error.assign(t.size(), 1e-4);
+    d.fit_rms.assign(t.size(), 1e-3);
+    t.damping = d;
+    const fs::path p = temp("roundtrip.h5");
+    t.write(p);
+    EXPECT_FALSE(fs::exists(temporary_path_for(p)));
+    const EhlTable r = EhlTable::read(p);
+    EXPECT_EQ(r.M(), t.M());
+    EXPECT_EQ(r.L(), t.L());
+    EXPECT_EQ(r.kappa(), t.kappa());
+    EXPECT_EQ(r.status, t.status);
+    EXPECT_EQ(r.delta_inf[3], 0.0);
+    EXPECT_DOUBLE_EQ(r.delta_inf[10], t.delta_inf[10]);
+    EXPECT_EQ(r.meta.grid, 129);
+    EXPECT_EQ(r.meta.viscosity, "roelands");
+    EXPECT_DOUBLE_EQ(r.meta.alpha_ref, 1e-8);
+    ASSERT_TRUE(r.damping.has_value());
+    EXPECT_DOUBLE_EQ(r.damping->omega, 5.13);
+    EXPECT_EQ(r.converged_count(), t.size() - 1);
+}
+
+TEST(EhlTable, RefusesNonFiniteConvergedValues) {
+    EhlTable t = fit_table(6);
+    t.delta_inf[5] = NAN;
+    const fs::path p = temp("nan.h5");
+    fs::remove(p);
+    EXPECT_THROW(t.write(p), Error);
+    EXPECT_FALSE(fs::exists(p));
+}
+
+TEST(EhlTable, ForeignAndCorruptFilesGiveClearErrors) {
+    const fs::path foreign = temp("foreign.h5");
+    {
+        h5::File f = h5::File::create(foreign);
+        f.write("/x", std::vector<double>{1.0});
+    }
+    try {
+        EhlTable::read(foreign);
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not an EHL contact table"), std::string::npos);
+    }
+    const fs::path p = temp("version.h5");
+    fit_table(6).write(p);
+    {
+        h5::File f = h5::File::open(p, h5::File::Mode::read_write);
+        f.set_attribute("/", table::attr_schema_version, std::int64_t{99});
+    }
+    try {
+        EhlTable::read(p);
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("schema_version = 99 is not supported"), std::string::npos);
+    }
+    const fs::path cut = temp("cut.h5");
+    fit_table(6).write(cut);
+    fs::resize_file(cut, fs::file_size(cut) / 2);
+    EXPECT_THROW(EhlTable::read(cut), Error);
+}
+
+TEST(TableField, ExactAtNodesAndAccurateBetween) {
+    const EhlTable t = smooth_table(31);
+    const TableField f(t, t.delta_inf, t.status, TableField::Kind::approach, "delta_inf");
+    for (std::size_t ik = 0; ik < t.kappa().size(); ik += 3)
+        for (std::size_t iL = 0; iL < t.L().size(); iL += 2)
+            for (std::size_t iM = 0; iM < t.M().size(); iM += 5)
+                EXPECT_NEAR(f.evaluate(t.M()[iM], t.L()[iL], t.kappa()[ik]).value, t.delta_inf[t.index(ik, iL, iM)],
+                            1e-13);
+    // Between nodes against the smooth function the table was made from (Delta from -7 to 1):
+    // relative error of the film-like part 1 - Delta, and absolute error where Delta > 0.
+    double worst_rel = 0.0, worst_abs = 0.0;
+    for (double kappa : {0.07, 0.1, 0.15, 0.3, 0.6}) {
+        for (double L : {0.5, 3.3, 8.0, 12.2, 17.0}) {
+            for (double M = 6.0; M < 1.9e4; M *= 1.37) {
+                const double ref = smooth_delta(M, L, kappa);
+                const double err = std::fabs(f.evaluate(M, L, kappa).value - ref);
+                worst_rel = std::max(worst_rel, err / (1.0 - ref));
+                if (ref > 0.0) worst_abs = std::max(worst_abs, err);
+            }
+        }
+    }
+    // Issue 5 target: within 0.005 of the underlying solution between nodes. Measured: 0.0028 abs,
+    // 0.8 % of 1 - Delta (L-interpolation of q(L) near L = 0, amplified by ln M at the top of the table).
+    EXPECT_LT(worst_rel, 0.01);
+    EXPECT_LT(worst_abs, 0.005);
+}
+
+TEST(TableField, C1AndMonotoneInM) {
+    const EhlTable t = fit_table(31);
+    const TableField f(t, t.delta_inf, t.status, TableField::Kind::approach, "delta_inf");
+    double prev = -1e300;
+    for (double M = 1.0; M < 1e6; M *= 1.01) {
+        const TableSample s = f.evaluate(M, 7.0, 0.12);
+        EXPECT_GT(s.value, prev);
+        prev = s.value;
+        const double h = 1e-6;
+        const double fd = (f.evaluate(M * std::exp(h), 7.0, 0.12).value - f.evaluate(M * std::exp(-h), 7.0, 0.12).value) / (2 * h);
+        EXPECT_NEAR(s.dlnM, fd, 1e-5 * std::fabs(fd) + 1e-9) << M;
+    }
+    // Beyond the table: power-law tails, flagged.
+    EXPECT_TRUE(f.evaluate(1e6, 7.0, 0.12).flags & contact_flag_M_above_fit);
+    EXPECT_TRUE(f.evaluate(2.0, 7.0, 0.12).flags & contact_flag_M_below_fit);
+    EXPECT_NEAR(f.evaluate(1e12, 7.0, 0.12).value, 1.0, 1e-5);
+}
+
+TEST(TableField, RangeErrorsAndFailedCases) {
+    EhlTable t = fit_table(12);
+    EXPECT_THROW(TableField(t, t.delta_inf, t.status, TableField::Kind::approach, "d").evaluate(100, 30, 0.5), Error);
+    EXPECT_THROW(TableField(t, t.delta_inf, t.status, TableField::Kind::approach, "d").evaluate(100, 5, 0.03), Error);
+    TableRangePolicy clamp;
+    clamp.clamp_L = true;
+    const TableField fc(t, t.delta_inf, t.status, TableField::Kind::approach, "d", clamp);
+    EXPECT_NEAR(fc.evaluate(100, 30, 0.5).value, fc.evaluate(100, 25, 0.5).value, 1e-15);
+    // A failed case is never used.
+    const std::size_t bad = t.index(6, 5, 6);
+    t.status[bad] = 2;
+    const TableField fb(t, t.delta_inf, t.status, TableField::Kind::approach, "d");
+    const double Mbad = std::sqrt(t.M()[6] * t.M()[7]);
+    EXPECT_THROW(fb.evaluate(Mbad, t.L()[5], 1.0), Error);
+    EXPECT_FALSE(fb.covers(Mbad, t.L()[5], 1.0));
+    EXPECT_TRUE(fb.covers(t.M()[2], t.L()[5], 1.0));
+}
+
+TEST(TableContactLaw, AgreesWithTheFitItWasMadeFrom) {
+    // kappa = 1 is a table node, so only the M and L interpolation differs from eq 6.
+    const double ep = 2.2637e11;
+    const Lubricant oil{0.1, 1e-8};
+    auto src = std::make_shared<const EhlTableSource>(fit_table(31));
+    {
+        const HertzGeometry g = hertz_geometry(2.3e-3, 2.3e-3, ep);
+        const double Ry = g.Ry;
+        const TableContactLaw tab(g, oil, src, TableContactLaw::Damping::eq11);
+        const EhlFitLaw fit(g, oil);
+        for (double us : {0.5, 5.0, 14.0}) {
+            for (double f : {5.0, 40.0, 200.0}) {
+                const double d = fit.approach_from_load(f, us);
+                const ContactResponse a = tab.evaluate(d, 0.0, us);
+                const ContactResponse b = fit.evaluate(d, 0.0, us);
+                EXPECT_NEAR(a.force, b.force, 0.01 * b.force) << Ry << " " << us << " " << f;
+                EXPECT_NEAR(a.stiffness, b.stiffness, 0.03 * b.stiffness);
+                EXPECT_NEAR(tab.approach_from_load(a.force, us), d, 1e-9 * std::fabs(d) + 1e-15);
+                EXPECT_NEAR(a.damping, b.damping, 0.02 * b.damping);
+            }
+        }
+    }
+}
+
+TEST(TableContactLaw, EllipticalSpringMatchesDirectInversion) {
+    // Elliptical contact (kappa ~ 0.1): the table law against solve_ehl_spring on the smooth function.
+    const double ep = 2.2637e11;
+    const Lubricant oil{0.1, 1e-8};
+    auto src = std::make_shared<const EhlTableSource>(smooth_table(31));
+    const HertzGeometry g = hertz_geometry(2.3e-3, 7.7e-2, ep);
+    ASSERT_NEAR(g.kappa, 0.1, 0.01);
+    const TableContactLaw law(g, oil, src, TableContactLaw::Damping::none);
+    for (double us : {0.3, 3.0, 14.0}) {
+        const MoesParameters unit = moes_parameters(1.0, ep, g.Rx, oil.eta0, oil.alpha, us);
+        for (double d : {-1e-6, 2e-7, 1.5e-6}) {
+            const SpringSolution ref = solve_ehl_spring(d, unit.M, g.k_hertz, [&](double M) {
+                double dl = 0.0;
+                const double v = smooth_delta(M, unit.L, g.kappa, &dl);
+                return DeltaInfSample{v, dl};
+            });
+            const ContactResponse r = law.evaluate(d, 0.0, us);
+            // Far into the film (d < 0, force down to 1e-7 N) the relative error of 1 - Delta carries over.
+            EXPECT_NEAR(r.force, ref.force, 0.03 * ref.force) << us << " " << d;
+            EXPECT_NEAR(r.stiffness, ref.stiffness, 0.03 * ref.stiffness) << us << " " << d;
+            EXPECT_EQ(r.damping, 0.0);
+        }
+    }
+}
