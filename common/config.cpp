@@ -137,7 +137,7 @@ void validate_value(const KeySpec& k, const ConfigValue& v, const std::string& w
     if (const double* d = std::get_if<double>(&v)) err = check_number(k, *d);
     if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) err = check_number(k, static_cast<double>(*i));
     if (const std::vector<double>* l = std::get_if<std::vector<double>>(&v)) {
-        if (l->empty()) err = "must not be empty";
+        if (l->empty() && !k.allow_empty) err = "must not be empty";
         for (double d : *l) {
             if (!err.empty()) break;
             err = check_number(k, d);
@@ -231,8 +231,9 @@ KeySpec& ConfigSchema::string(const std::string& key, std::optional<std::string>
 
 KeySpec& ConfigSchema::real_list(const std::string& key, std::optional<std::vector<double>> def,
                                  const std::string& unit, const std::string& doc, double min, double max,
-                                 bool min_exclusive) {
+                                 bool min_exclusive, bool allow_empty) {
     KeySpec k{key, KeyType::real_list, std::nullopt, unit, doc, min, max, min_exclusive, {}};
+    k.allow_empty = allow_empty;
     if (def) k.default_value = *def;
     return add(std::move(k));
 }

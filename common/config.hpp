@@ -33,6 +33,7 @@ struct KeySpec {
     double max = std::numeric_limits<double>::infinity();  ///< upper bound of numbers / list entries
     bool min_exclusive = false;            ///< true: value > min; false: value >= min
     std::vector<std::string> choices;      ///< allowed values of a string (empty: any)
+    bool allow_empty = false;              ///< a list may be empty (e.g. "not given")
 };
 
 /// The list of keys of one configuration format.
@@ -52,7 +53,8 @@ public:
                     std::vector<std::string> choices = {});
     KeySpec& real_list(const std::string& key, std::optional<std::vector<double>> def, const std::string& unit,
                        const std::string& doc, double min = -std::numeric_limits<double>::infinity(),
-                       double max = std::numeric_limits<double>::infinity(), bool min_exclusive = false);
+                       double max = std::numeric_limits<double>::infinity(), bool min_exclusive = false,
+                       bool allow_empty = false);
 
     const KeySpec* find(const std::string& key) const;
     const std::vector<KeySpec>& keys() const { return keys_; }

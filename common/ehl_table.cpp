@@ -103,6 +103,7 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
     m.viscosity = str(t::attr_viscosity);
     m.density = str(t::attr_density);
     m.sweep_config = str(t::attr_sweep_config);
+    m.failures = str(t::attr_failures);
     m.grid = f.attribute_int("/", t::attr_grid);
     m.z = f.attribute_double("/", t::attr_z);
     m.p0 = f.attribute_double("/", t::attr_p0);
@@ -151,6 +152,7 @@ void EhlTable::write(const std::filesystem::path& path) const {
         f.set_attribute("/", t::attr_p0, meta.p0);
         f.set_attribute("/", t::attr_alpha_ref, meta.alpha_ref);
         f.set_attribute("/", t::attr_sweep_config, meta.sweep_config);
+        f.set_attribute("/", t::attr_failures, meta.failures);
         f.write(t::axis_M, M_);
         f.write(t::axis_L, L_);
         f.write(t::axis_kappa, kappa_);

@@ -26,6 +26,7 @@ struct TableMeta {
     double p0 = 0.0;           ///< Roelands p0 [Pa]
     double alpha_ref = 0.0;    ///< closure [1/Pa]
     std::string sweep_config;  ///< full sweep config text
+    std::string failures;      ///< one line per case that did not converge: M, L, kappa, status, reason
 };
 
 /// Optional damping section.

@@ -1,0 +1,17 @@
+#include "ehl_tables/solve_app.hpp"
+
+#include "common/error.hpp"
+
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    try {
+        return ehl::run_ehl_tables(argc, argv);
+    } catch (const common::Error& e) {
+        std::cerr << "ehl_tables: error: " << e.what() << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "ehl_tables: internal error: " << e.what() << "\n";
+    }
+    return 1;
+}

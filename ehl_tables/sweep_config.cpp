@@ -1,0 +1,123 @@
+#include "ehl_tables/sweep_config.hpp"
+
+#include "common/error.hpp"
+
+#include <cmath>
+
+namespace ehl {
+
+std::vector<double> log_spaced(double lo, double hi, int count) {
+    std::vector<double> v;
+    if (count == 1) return {lo};
+    for (int i = 0; i < count; ++i) v.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (count - 1)));
+    v.front() = lo;
+    v.back() = hi;
+    return v;
+}
+
+const common::ConfigSchema& sweep_schema() {
+    static const common::ConfigSchema schema = [] {
+        common::ConfigSchema s;
+        const SteadyProblem d;
+        s.real_list("axes.M", std::vector<double>{}, "",
+                    "explicit load parameters M (if given, axes.M_min/M_max/M_count must not be)", 0.0, 1e9, true,
+                    true);
+        s.real("axes.M_min", 5.0, "", "smallest M of the log-spaced M axis", 0.0, 1e9, true);
+        s.real("axes.M_max", 2e4, "", "largest M of the log-spaced M axis", 0.0, 1e9, true);
+        s.integer("axes.M_count", 31, "number of log-spaced M values", 1, 10000);
+        s.real_list("axes.L", std::nullopt, "", "lubricant parameters L (strictly increasing)", 0.0, 100.0);
+        s.real_list("axes.kappa", std::nullopt, "", "ellipticities kappa = a/b (strictly increasing)", 0.03, 1.0);
+        s.integer("solver.grid", d.grid, "points per side of the finest grid (2^k + 1)", 17, 4097);
+        s.string("solver.viscosity", "roelands", "viscosity-pressure law", {"roelands", "barus"});
+        s.string("solver.density", "dowson-higginson", "density-pressure law", {"dowson-higginson", "incompressible"});
+        s.real("solver.alpha_ref", 1e-8, "1/Pa", "closure p_h = alpha_bar/alpha_ref of Roelands/Dowson-Higginson",
+               0.0, 1e-6, true);
+        s.real("solver.z", common::roelands_z_default, "", "Roelands index z", 0.0, 2.0, true);
+        s.real("solver.p0", common::roelands_p0_default, "Pa", "Roelands reference pressure p0", 0.0, 1e12, true);
+        s.integer("solver.max_cycles", d.max_cycles, "multigrid cycles on the finest grid", 1, 100000);
+        s.real("solver.tol_residual", d.tol_residual, "", "mean |Reynolds residual| tolerance", 0.0, 1.0, true);
+        s.real("solver.tol_force", d.tol_force, "", "force-balance tolerance |1 - 3/(2 pi) int P|", 0.0, 1.0, true);
+        s.real("solver.tol_delta", d.tol_delta, "", "Delta change per cycle tolerance", 0.0, 1.0, true);
+        s.boolean("solver.continuation", d.continuation, "solver retries from lighter loads when a direct start fails");
+        s.boolean("sweep.retry", true, "retry a failed case once, starting from its converged neighbour in M");
+        return s;
+    }();
+    return schema;
+}
+
+namespace {
+
+void check_increasing(const common::Config& cfg, const std::string& key, const std::vector<double>& v) {
+    for (std::size_t i = 1; i < v.size(); ++i)
+        if (!(v[i] > v[i - 1])) cfg.fail(key, "must be strictly increasing");
+}
+
+SweepConfig build(const common::Config& cfg, const std::string& source) {
+    SweepConfig s;
+    s.source = source;
+    const auto& list = cfg.real_list("axes.M");
+    if (!list.empty()) {
+        for (const char* k : {"axes.M_min", "axes.M_max", "axes.M_count"})
+            if (cfg.given(k)) cfg.fail(k, "must not be given together with the explicit list axes.M");
+        s.M = list;
+    } else {
+        const double lo = cfg.real("axes.M_min"), hi = cfg.real("axes.M_max");
+        const int n = static_cast<int>(cfg.integer("axes.M_count"));
+        if (n > 1 && !(hi > lo)) cfg.fail("axes.M_max", "must exceed axes.M_min");
+        s.M = log_spaced(lo, hi, n);
+    }
+    s.L = cfg.real_list("axes.L");
+    s.kappa = cfg.real_list("axes.kappa");
+    check_increasing(cfg, "axes.M", s.M);
+    check_increasing(cfg, "axes.L", s.L);
+    check_increasing(cfg, "axes.kappa", s.kappa);
+    SteadyProblem& p = s.solver;
+    p.grid = static_cast<int>(cfg.integer("solver.grid"));
+    {
+        int g = p.grid - 1;
+        if (g < 16 || (g & (g - 1)) != 0) cfg.fail("solver.grid", "must be 2^k + 1 (17, 33, 65, 129, 257, ...)");
+    }
+    p.viscosity = common::parse_viscosity_model(cfg.string("solver.viscosity"), "solver.viscosity");
+    p.density = common::parse_density_model(cfg.string("solver.density"), "solver.density");
+    p.alpha_ref = cfg.real("solver.alpha_ref");
+    p.z = cfg.real("solver.z");
+    p.p0 = cfg.real("solver.p0");
+    p.max_cycles = static_cast<int>(cfg.integer("solver.max_cycles"));
+    p.tol_residual = cfg.real("solver.tol_residual");
+    p.tol_force = cfg.real("solver.tol_force");
+    p.tol_delta = cfg.real("solver.tol_delta");
+    p.continuation = cfg.boolean("solver.continuation");
+    s.retry = cfg.boolean("sweep.retry");
+    s.domain_rule = "ehl::default_domain(M, L, kappa) (steady_solver.cpp): inlet enlarged for small M";
+    // Every case must be a valid solver input.
+    for (double M : {s.M.front(), s.M.back()})
+        for (double L : {s.L.front(), s.L.back()})
+            for (double k : {s.kappa.front(), s.kappa.back()}) {
+                SteadyProblem c = p;
+                c.M = M;
+                c.L = L;
+                c.kappa = k;
+                try {
+                    validate(c);
+                } catch (const common::Error& e) {
+                    throw common::Error(source + ": sweep case (M = " + common::format_value(M) + ", L = " +
+                                        common::format_value(L) + ", kappa = " + common::format_value(k) +
+                                        ") is not a valid solver input: " + e.what());
+                }
+            }
+    s.effective_toml = cfg.to_toml();
+    return s;
+}
+
+} // namespace
+
+SweepConfig load_sweep_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+    return build(common::parse_config_file(sweep_schema(), path, overrides), path.string());
+}
+
+SweepConfig parse_sweep_config(const std::string& text, const std::string& source,
+                               const std::vector<std::string>& overrides) {
+    return build(common::parse_config_string(sweep_schema(), text, source, overrides), source);
+}
+
+} // namespace ehl

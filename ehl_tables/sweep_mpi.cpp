@@ -1,0 +1,264 @@
+#include "ehl_tables/sweep_mpi.hpp"
+
+#include "ehl_tables/sweep_journal.hpp"
+#include "ehl_tables/sweep_runner.hpp"
+
+#include "common/error.hpp"
+#include "common/output.hpp"
+
+#include <mpi.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace ehl {
+
+namespace {
+
+constexpr int tag_request = 1;
+constexpr int tag_assign = 2;
+
+/// MPI_Init_thread / MPI_Finalize.
+class MpiSession {
+public:
+    MpiSession(int argc, char** argv) {
+        int provided = 0;
+        MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+        threads_ = provided >= MPI_THREAD_SERIALIZED;
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+        MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    }
+    ~MpiSession() { MPI_Finalize(); }
+    MpiSession(const MpiSession&) = delete;
+    MpiSession& operator=(const MpiSession&) = delete;
+    int rank() const { return rank_; }
+    int size() const { return size_; }
+    bool threads() const { return threads_; }
+
+private:
+    int rank_ = 0, size_ = 1;
+    bool threads_ = false;
+};
+
+/// Broadcasts rank 0's error message (empty = ok) so every rank stops together.
+std::string agree(const std::string& msg) {
+    int n = static_cast<int>(msg.size());
+    MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::string s(static_cast<std::size_t>(n), '\0');
+    if (n > 0) {
+        if (!msg.empty()) s = msg;
+        MPI_Bcast(s.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD);
+    }
+    return s;
+}
+
+/// Fault injection: SIGKILL after `n` journaled cases.
+struct KillSwitch {
+    long after = -1;
+    long done = 0;
+    explicit KillSwitch(int rank) {
+        if (const char* a = std::getenv("EHLB_SWEEP_KILL_AFTER")) {
+            const char* r = std::getenv("EHLB_SWEEP_KILL_RANK");
+            if (!r || std::atoi(r) == rank) after = std::atol(a);
+        }
+    }
+    void tick() {
+        if (after >= 0 && ++done >= after) std::raise(SIGKILL);
+    }
+};
+
+/// Progress lines on stderr (rank 0).
+class Progress {
+public:
+    Progress(std::size_t total, std::size_t already) : total_(total), done_(already), start_done_(already) {
+        tty_ = ::isatty(2) != 0;
+        t0_ = std::chrono::steady_clock::now();
+        last_ = t0_;
+    }
+    void finished(std::int32_t status) {
+        const std::lock_guard<std::mutex> lock(m_);
+        ++done_;
+        if (status != 0) ++failed_;
+        print(false);
+    }
+    /// Prints a line (throttled to one per 2 s, always for the last case); force: print unless the final
+    /// line was already printed.
+    void print(bool force) {
+        const auto now = std::chrono::steady_clock::now();
+        if (force && final_printed_) return;
+        if (!force && now - last_ < std::chrono::seconds(2) && done_ < total_) return;
+        final_printed_ = done_ >= total_;
+        last_ = now;
+        const double el = std::chrono::duration<double>(now - t0_).count();
+        const double rate = el > 0 ? (done_ - start_done_) / el : 0.0;
+        const double eta = rate > 0 ? (total_ - done_) / rate : 0.0;
+        std::fprintf(stderr, "%ssweep: %zu/%zu done, %zu failed, %.1f cases/min, elapsed %.0f s, ETA %.0f s%s",
+                     tty_ ? "\r" : "", done_, total_, failed_, 60.0 * rate, el, eta, tty_ && done_ < total_ ? "" : "\n");
+        std::fflush(stderr);
+    }
+
+private:
+    std::mutex m_;
+    std::size_t total_, done_, start_done_, failed_ = 0;
+    bool tty_ = false;
+    bool final_printed_ = false;
+    std::chrono::steady_clock::time_point t0_, last_;
+};
+
+/// Shared queue of case indices (rank 0: master thread and local worker).
+class Queue {
+public:
+    explicit Queue(std::vector<std::size_t> order) : order_(std::move(order)) {}
+    /// Next case or -1 when empty.
+    long long next() {
+        const std::lock_guard<std::mutex> lock(m_);
+        return pos_ < order_.size() ? static_cast<long long>(order_[pos_++]) : -1;
+    }
+
+private:
+    std::mutex m_;
+    std::vector<std::size_t> order_;
+    std::size_t pos_ = 0;
+};
+
+void work_locally(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, Queue& q, SweepJournal& j,
+                  Progress* progress, KillSwitch& kill) {
+    for (long long i = q.next(); i >= 0; i = q.next()) {
+        const CaseRecord r = run_case(cfg, cases[static_cast<std::size_t>(i)]);
+        j.append(r);
+        kill.tick();
+        if (progress) progress->finished(r.status);
+    }
+}
+
+/// Master loop on rank 0: serves requests from ranks 1..size-1 until all have been told to stop.
+void serve(int size, Queue& q, Progress& progress) {
+    int active = size - 1;
+    while (active > 0) {
+        int flag = 0;
+        MPI_Status st;
+        MPI_Iprobe(MPI_ANY_SOURCE, tag_request, MPI_COMM_WORLD, &flag, &st);
+        if (!flag) {
+            std::this_thread::sleep_for(std::chrono::microseconds(500));
+            continue;
+        }
+        long long msg[2];
+        MPI_Recv(msg, 2, MPI_LONG_LONG, st.MPI_SOURCE, tag_request, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        if (msg[0] >= 0) progress.finished(static_cast<std::int32_t>(msg[1]));
+        long long next = q.next();
+        MPI_Send(&next, 1, MPI_LONG_LONG, st.MPI_SOURCE, tag_assign, MPI_COMM_WORLD);
+        if (next < 0) --active;
+    }
+}
+
+void work_remotely(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, SweepJournal& j, KillSwitch& kill) {
+    long long msg[2] = {-1, 0};
+    for (;;) {
+        MPI_Send(msg, 2, MPI_LONG_LONG, 0, tag_request, MPI_COMM_WORLD);
+        long long next = -1;
+        MPI_Recv(&next, 1, MPI_LONG_LONG, 0, tag_assign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        if (next < 0) return;
+        const CaseRecord r = run_case(cfg, cases[static_cast<std::size_t>(next)]);
+        j.append(r);
+        kill.tick();
+        msg[0] = next;
+        msg[1] = r.status;
+    }
+}
+
+} // namespace
+
+int run_sweep(int argc, char** argv, const SweepOptions& o) {
+    MpiSession mpi(argc, argv);
+    const int rank = mpi.rank();
+    const int size = mpi.size();
+
+    // Setup on rank 0 (config, output checks, journal), then everyone agrees to go on or to stop.
+    SweepConfig cfg;
+    std::vector<std::size_t> pending;
+    std::size_t already = 0;
+    std::string error;
+    if (rank == 0) {
+        try {
+            if (o.out.empty()) throw common::Error("--out: a table path is required");
+            cfg = load_sweep_config(o.config, o.overrides);
+            const std::filesystem::path out(o.out);
+            const std::filesystem::path dir = out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();
+            common::ensure_output_directory(dir);
+            common::write_text_atomic(common::temporary_path_for(out).string() + ".probe", "probe\n");
+            std::filesystem::remove(common::temporary_path_for(out).string() + ".probe");
+            SweepJournal j = o.resume ? SweepJournal::resume(out, cfg) : SweepJournal::create(out, cfg);
+            std::set<std::size_t> done;
+            for (const CaseRecord& r : j.read_all()) done.insert(r.spec.index);
+            already = done.size();
+            for (std::size_t i = 0; i < cfg.cases(); ++i)
+                if (!done.count(i)) pending.push_back(i);
+        } catch (const common::Error& e) {
+            error = e.what();
+        }
+    }
+    error = agree(error);
+    if (!error.empty()) {
+        if (rank == 0) throw common::Error(error);
+        return 1;
+    }
+    if (rank != 0) cfg = load_sweep_config(o.config, o.overrides);
+    const std::vector<CaseSpec> cases = enumerate_cases(cfg);
+    SweepJournal journal = SweepJournal::attach(o.out);
+    journal.open_part(rank);
+    KillSwitch kill(rank);
+
+    if (rank == 0) {
+        std::fprintf(stderr, "sweep: %zu cases (%zu M x %zu L x %zu kappa), %zu already journaled, %zu to run on %d rank%s, grid %d^2\n",
+                     cfg.cases(), cfg.M.size(), cfg.L.size(), cfg.kappa.size(), already, pending.size(), size,
+                     size > 1 ? "s" : "", cfg.solver.grid);
+        Progress progress(cfg.cases(), already);
+        Queue queue(schedule_order(cfg, pending));
+        if (size > 1 && mpi.threads()) {
+            std::thread master([&] { serve(size, queue, progress); });
+            try {
+                work_locally(cfg, cases, queue, journal, &progress, kill);
+            } catch (...) {
+                std::fprintf(stderr, "sweep: rank 0 failed; aborting the job (finished cases are journaled)\n");
+                MPI_Abort(MPI_COMM_WORLD, 1);
+            }
+            master.join();
+        } else if (size > 1) {
+            serve(size, queue, progress); // no thread support: rank 0 only schedules
+        } else {
+            work_locally(cfg, cases, queue, journal, &progress, kill);
+        }
+        progress.print(true);
+    } else {
+        try {
+            work_remotely(cfg, cases, journal, kill);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "sweep: rank %d failed: %s; aborting the job (finished cases are journaled)\n", rank, e.what());
+            MPI_Abort(MPI_COMM_WORLD, 1);
+        }
+    }
+    journal.close_part();
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank != 0) return 0;
+
+    const std::vector<CaseRecord> records = journal.read_all();
+    const common::EhlTable table = assemble_table(cfg, records);
+    table.write(o.out);
+    journal.remove();
+    std::size_t failed = 0;
+    for (const CaseRecord& r : records)
+        if (r.status != 0) ++failed;
+    std::fprintf(stderr, "sweep: wrote %s: %zu cases, %zu converged, %zu failed (see `ehl_tables info %s`)\n",
+                 o.out.c_str(), records.size(), records.size() - failed, failed, o.out.c_str());
+    return 0;
+}
+
+} // namespace ehl

@@ -1,0 +1,188 @@
+#include "ehl_tables/table_app.hpp"
+
+#include "ehl_tables/sweep_mpi.hpp"
+
+#include "common/ehl_fits.hpp"
+#include "common/ehl_table.hpp"
+#include "common/error.hpp"
+#include "common/output.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace ehl {
+
+namespace t = common::table;
+
+struct TableCommands::State {
+    SweepOptions sweep;
+    std::string info_path;
+    bool info_json = false;
+    std::string fit_path;
+    double fit_M_min = 5.0, fit_M_max = 2000.0;
+    CLI::App* sweep_cmd = nullptr;
+    CLI::App* info_cmd = nullptr;
+    CLI::App* fit_cmd = nullptr;
+};
+
+TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
+    State& s = *s_;
+    s.sweep_cmd = app.add_subcommand(
+        "sweep", "fill an HDF5 contact table from steady EHL solves over the config's (M, L, kappa) axes; run as "
+                 "`mpirun -n N ehl_tables sweep ...` or alone; finished cases are journaled (<out>.journal/) and "
+                 "--resume continues an interrupted run");
+    s.sweep_cmd->add_option("config", s.sweep.config, "sweep config (TOML), e.g. configs/sweep_default.toml")
+        ->required()
+        ->check(CLI::ExistingFile);
+    s.sweep_cmd->add_option("--out", s.sweep.out, "table to write (HDF5), e.g. configs/tables/ehl_default.h5")->required();
+    s.sweep_cmd->add_flag("--resume", s.sweep.resume, "continue an interrupted sweep from its journal");
+    s.sweep_cmd->add_option("--set", s.sweep.overrides, "override a config key: --set solver.grid=65 (repeatable)")
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+
+    s.info_cmd = app.add_subcommand("info", "print a table's axes, coverage, failures and provenance");
+    s.info_cmd->add_option("table", s.info_path, "table (HDF5)")->required()->check(CLI::ExistingFile);
+    s.info_cmd->add_flag("--json", s.info_json, "print as JSON");
+
+    s.fit_cmd = app.add_subcommand("fit", "fit Delta_inf = 1 - p M^q per (kappa, L) and compare with the paper's "
+                                          "corrected fits (eqs 6, 23-26)");
+    s.fit_cmd->add_option("table", s.fit_path, "table (HDF5)")->required()->check(CLI::ExistingFile);
+    s.fit_cmd->add_option("--M-min", s.fit_M_min, "smallest M used in the fits")->capture_default_str();
+    s.fit_cmd->add_option("--M-max", s.fit_M_max, "largest M used in the fits")->capture_default_str();
+}
+
+TableCommands::~TableCommands() = default;
+
+namespace {
+
+int run_info(const std::string& path, bool json) {
+    const common::EhlTable tab = common::EhlTable::read(path);
+    const std::size_t nk = tab.kappa().size(), nL = tab.L().size(), nM = tab.M().size();
+    if (json) {
+        nlohmann::json j;
+        j["M"] = tab.M();
+        j["L"] = tab.L();
+        j["kappa"] = tab.kappa();
+        j["cases"] = tab.size();
+        j["converged"] = tab.converged_count();
+        j["grid"] = tab.meta.grid;
+        j["viscosity"] = tab.meta.viscosity;
+        j["density"] = tab.meta.density;
+        j["alpha_ref"] = tab.meta.alpha_ref;
+        j["created"] = tab.meta.created;
+        j["git_commit"] = tab.meta.git_commit;
+        j["has_damping"] = tab.damping.has_value();
+        std::vector<nlohmann::json> fails;
+        for (std::size_t ik = 0; ik < nk; ++ik)
+            for (std::size_t iL = 0; iL < nL; ++iL)
+                for (std::size_t iM = 0; iM < nM; ++iM) {
+                    const std::size_t i = tab.index(ik, iL, iM);
+                    if (tab.status[i] != 0)
+                        fails.push_back({{"M", tab.M()[iM]}, {"L", tab.L()[iL]}, {"kappa", tab.kappa()[ik]},
+                                         {"status", t::to_string(static_cast<t::CaseStatus>(tab.status[i]))}});
+                }
+        j["failures"] = fails;
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    auto axis = [](const std::vector<double>& a) {
+        std::ostringstream os;
+        for (std::size_t i = 0; i < a.size(); ++i) os << (i ? ", " : "") << common::format_value(a[i]);
+        return os.str();
+    };
+    std::printf("table %s\n  created %s by ehl_tables %s (commit %s)\n  grid %lld^2, %s + %s, z = %g, p0 = %g Pa, "
+                "alpha_ref = %g 1/Pa\n  domain rule: %s\n",
+                path.c_str(), tab.meta.created.c_str(), tab.meta.program_version.c_str(), tab.meta.git_commit.c_str(),
+                static_cast<long long>(tab.meta.grid), tab.meta.viscosity.c_str(), tab.meta.density.c_str(), tab.meta.z,
+                tab.meta.p0, tab.meta.alpha_ref, tab.meta.domain_rule.c_str());
+    std::printf("  M (%zu): %s\n  L (%zu): %s\n  kappa (%zu): %s\n", nM, axis(tab.M()).c_str(), nL, axis(tab.L()).c_str(),
+                nk, axis(tab.kappa()).c_str());
+    std::printf("  coverage: %zu of %zu cases converged\n", tab.converged_count(), tab.size());
+    common::Table cov({"kappa", "converged", "of", "not_computed", "failed"});
+    for (std::size_t ik = 0; ik < nk; ++ik) {
+        std::size_t ok = 0, nc = 0, bad = 0;
+        for (std::size_t iL = 0; iL < nL; ++iL)
+            for (std::size_t iM = 0; iM < nM; ++iM) {
+                const auto st = tab.status[tab.index(ik, iL, iM)];
+                (st == 0 ? ok : st < 0 ? nc : bad)++;
+            }
+        cov.row().add(tab.kappa()[ik]).add(static_cast<double>(ok)).add(static_cast<double>(nL * nM))
+            .add(static_cast<double>(nc)).add(static_cast<double>(bad));
+    }
+    std::cout << cov.pretty();
+    std::printf("  damping section: %s\n", tab.damping ? "yes" : "no");
+    if (!tab.meta.failures.empty()) std::printf("  failures:\n%s", tab.meta.failures.c_str());
+    return 0;
+}
+
+int run_fit(const std::string& path, double M_min, double M_max) {
+    const common::EhlTable tab = common::EhlTable::read(path);
+    std::printf("table %s: least-squares fits of ln(1 - Delta_inf) = ln p + q ln M for M in [%g, %g]\n", path.c_str(),
+                M_min, M_max);
+    common::Table out({"kappa", "L", "points", "p_table", "q_table", "p_paper", "q_paper", "max|dDelta|_vs_paper"});
+    for (std::size_t ik = 0; ik < tab.kappa().size(); ++ik) {
+        const double kappa = tab.kappa()[ik];
+        double worst_kappa = 0.0;
+        for (std::size_t iL = 0; iL < tab.L().size(); ++iL) {
+            const double L = tab.L()[iL];
+            double sx = 0, sy = 0, sxx = 0, sxy = 0, worst = 0;
+            int n = 0;
+            for (std::size_t iM = 0; iM < tab.M().size(); ++iM) {
+                const double M = tab.M()[iM];
+                const std::size_t i = tab.index(ik, iL, iM);
+                if (tab.status[i] != 0 || M < M_min || M > M_max) continue;
+                const double d = tab.delta_inf[i];
+                const bool in_fit = L <= common::fit_domain.L_max && kappa >= common::fit_domain.kappa_min;
+                if (in_fit) worst = std::max(worst, std::fabs(d - common::delta_inf_fit(M, L, kappa, common::MRange::power_law).value));
+                if (!(d < 1.0)) continue;
+                const double x = std::log(M), y = std::log(1.0 - d);
+                sx += x;
+                sy += y;
+                sxx += x * x;
+                sxy += x * y;
+                ++n;
+            }
+            worst_kappa = std::max(worst_kappa, worst);
+            auto& r = out.row().add(kappa).add(L).add(static_cast<double>(n));
+            if (n >= 2) {
+                const double q = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+                r.add(std::exp((sy - q * sx) / n)).add(q);
+            } else {
+                r.add("-").add("-");
+            }
+            const bool have_paper = L <= common::fit_domain.L_max &&
+                                    (std::fabs(kappa - 1.0) < 1e-9 || std::fabs(kappa - 0.22) < 1e-9 ||
+                                     std::fabs(kappa - 0.05) < 1e-9);
+            if (have_paper) {
+                const common::PowerLaw pl = std::fabs(kappa - 1.0) < 1e-9   ? common::delta_inf_fit_kappa_1(L)
+                                            : std::fabs(kappa - 0.22) < 1e-9 ? common::delta_inf_fit_kappa_022(L)
+                                                                             : common::delta_inf_fit_kappa_005(L);
+                r.add(pl.p).add(pl.q);
+            } else {
+                r.add("-").add("-");
+            }
+            r.add(worst);
+        }
+        std::printf("kappa = %g: largest |Delta_table - Delta_paper fit| = %.4f (M in [%g, %g]; paper fits ln-kappa "
+                    "interpolated between 1, 0.22, 0.05)\n",
+                    kappa, worst_kappa, M_min, M_max);
+    }
+    std::cout << out.pretty(4);
+    return 0;
+}
+
+} // namespace
+
+int TableCommands::run(int argc, char** argv) {
+    State& s = *s_;
+    if (*s.sweep_cmd) return run_sweep(argc, argv, s.sweep);
+    if (*s.info_cmd) return run_info(s.info_path, s.info_json);
+    if (*s.fit_cmd) return run_fit(s.fit_path, s.fit_M_min, s.fit_M_max);
+    return -1;
+}
+
+} // namespace ehl

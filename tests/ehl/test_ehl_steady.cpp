@@ -1,0 +1,162 @@
+// Steady EHL solver (issue 3) at coarse grids: dry limit, grid convergence, published references,
+// status reporting. The 257^2 validation runs are in scripts/ehl_validate.sh.
+#include "ehl_tables/steady_solver.hpp"
+
+#include "common/ehl_fits.hpp"
+#include "common/elliptic.hpp"
+#include "common/error.hpp"
+#include "common/film_formulas.hpp"
+#include "common/moes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace ehl;
+
+namespace {
+SteadyProblem problem(double M, double L, double kappa, int grid) {
+    SteadyProblem p;
+    p.M = M;
+    p.L = L;
+    p.kappa = kappa;
+    p.grid = grid;
+    return p;
+}
+SteadyProblem barus(double M, double L, double kappa, int grid) {
+    SteadyProblem p = problem(M, L, kappa, grid);
+    p.viscosity = common::ViscosityModel::barus;
+    p.density = common::DensityModel::incompressible;
+    return p;
+}
+void expect_finite(const SteadySolution& s) {
+    EXPECT_TRUE(s.P.allFinite());
+    EXPECT_TRUE(s.H.allFinite());
+    for (double v : {s.delta_inf, s.hc, s.hmin, s.pmax, s.residual, s.force_error, s.hc_moes, s.hmin_moes})
+        EXPECT_TRUE(std::isfinite(v));
+}
+} // namespace
+
+TEST(EhlSteady, DryLimitIsoviscousHighLoad) {
+    // L = 0 and large M: Delta -> 1 and the pressure tends to Hertz (within the discretization error)
+    const auto s = solve_steady(problem(500.0, 0.0, 1.0, 129));
+    ASSERT_TRUE(s.converged) << s.reason;
+    expect_finite(s);
+    EXPECT_NEAR(s.delta_inf, 1.0, 0.02);
+    EXPECT_GT(s.hmin, 0.0);
+    double dev = 0.0;
+    for (std::size_t j = 0; j < s.Y.size(); ++j)
+        for (std::size_t i = 0; i < s.X.size(); ++i) {
+            const double r2 = s.X[i] * s.X[i] + s.Y[j] * s.Y[j];
+            if (r2 < 0.5) dev = std::max(dev, std::fabs(s.P(j, i) - std::sqrt(1.0 - r2)));
+        }
+    std::printf("dry limit M = 500, L = 0: Delta %.5f, max |P - P_hertz| (r < 0.71) %.4f\n", s.delta_inf, dev);
+    EXPECT_LT(dev, 0.02);
+    EXPECT_NEAR((3.0 / (2.0 * M_PI)) * s.P.sum() * (s.X[1] - s.X[0]) * (s.Y[1] - s.Y[0]), 1.0, 1e-5);
+    // heavier load: closer to Hertz
+    const auto light = solve_steady(problem(100.0, 0.0, 1.0, 129));
+    ASSERT_TRUE(light.converged) << light.reason;
+    EXPECT_LT(1.0 - s.delta_inf, 1.0 - light.delta_inf);
+}
+
+TEST(EhlSteady, SecondOrderGridConvergence) {
+    double d[3], h[3];
+    int k = 0;
+    for (int n : {65, 129, 257}) {
+        const auto s = solve_steady(problem(200.0, 10.0, 1.0, n));
+        ASSERT_TRUE(s.converged) << n << ": " << s.reason;
+        d[k] = s.delta_inf;
+        h[k] = s.hc;
+        ++k;
+    }
+    const double pd = std::log2((d[0] - d[1]) / (d[1] - d[2]));
+    const double ph = std::log2((h[0] - h[1]) / (h[1] - h[2]));
+    EXPECT_GT(pd, 1.5);
+    EXPECT_LT(pd, 2.6);
+    EXPECT_GT(ph, 1.5);
+    EXPECT_LT(ph, 2.6);
+}
+
+TEST(EhlSteady, CentralFilmMatchesNijenbanningBarus) {
+    // Barus + incompressible, kappa = 1: Richardson-extrapolated (second order) hc from 65^2 and 129^2
+    // within 5 % of the Nijenbanning-Venner-Moes formula.
+    const double M = 100.0, L = 10.0;
+    const auto a = solve_steady(barus(M, L, 1.0, 65));
+    const auto b = solve_steady(barus(M, L, 1.0, 129));
+    ASSERT_TRUE(a.converged && b.converged) << a.reason << b.reason;
+    const double hc = b.hc_moes + (b.hc_moes - a.hc_moes) / 3.0;
+    const double ref = common::nijenbanning_central_film(M, L, 1.0);
+    EXPECT_NEAR(hc / ref, 1.0, 0.05) << "hc_moes " << hc << " formula " << ref;
+}
+
+TEST(EhlSteady, DeltaMatchesCorrectedFitCircular) {
+    const auto s = solve_steady(problem(200.0, 10.0, 1.0, 129));
+    ASSERT_TRUE(s.converged) << s.reason;
+    EXPECT_NEAR(s.delta_inf, common::delta_inf_fit(200.0, 10.0, 1.0).value, 0.01);
+    EXPECT_NEAR(s.p_h, s.alpha_bar / 2.2e-8, 1e-6 * s.p_h);
+    EXPECT_NEAR(s.hc_moes * common::moes_to_hertz_film_factor(200.0, 1.0), s.hc, 1e-12);
+}
+
+TEST(EhlSteady, EllipticContactConvergesAndIsSymmetric) {
+    const auto s = solve_steady(problem(100.0, 10.0, 0.22, 65));
+    ASSERT_TRUE(s.converged) << s.reason;
+    expect_finite(s);
+    const auto ny = s.P.rows();
+    EXPECT_LT((s.P - s.P.colwise().reverse()).abs().maxCoeff(), 1e-3);
+    EXPECT_EQ(ny, 65);
+    EXPECT_GT(s.hmin, 0.0);
+    EXPECT_LT(s.hmin, s.hc);
+}
+
+TEST(EhlSteady, InvalidInputIsReportedNotThrown) {
+    auto p = problem(200.0, 10.0, 1.5, 65);
+    EXPECT_THROW(validate(p), common::Error);
+    const auto s = solve_steady(p);
+    EXPECT_FALSE(s.converged);
+    EXPECT_EQ(s.status, SolveStatus::invalid_input);
+    EXPECT_NE(s.reason.find("kappa"), std::string::npos) << s.reason;
+    p = problem(200.0, 10.0, 1.0, 100);
+    EXPECT_EQ(solve_steady(p).status, SolveStatus::invalid_input);
+    EXPECT_EQ(static_cast<int>(SolveStatus::converged), 0);
+    EXPECT_EQ(static_cast<int>(SolveStatus::max_cycles), 1);
+    EXPECT_EQ(static_cast<int>(SolveStatus::diverged), 2);
+    EXPECT_EQ(static_cast<int>(SolveStatus::invalid_input), 3);
+}
+
+TEST(EhlSteady, CycleLimitGivesReasonAndFiniteFields) {
+    auto p = problem(200.0, 10.0, 1.0, 65);
+    p.max_cycles = 1;
+    p.tol_residual = 1e-12;
+    p.continuation = false;
+    const auto s = solve_steady(p);
+    EXPECT_FALSE(s.converged);
+    EXPECT_EQ(s.status, SolveStatus::max_cycles);
+    EXPECT_NE(s.reason.find("residual"), std::string::npos) << s.reason;
+    expect_finite(s);
+}
+
+TEST(EhlSteady, StartSolutionIsUsed) {
+    const auto light = solve_steady(problem(100.0, 10.0, 1.0, 65));
+    ASSERT_TRUE(light.converged);
+    const auto direct = solve_steady(problem(200.0, 10.0, 1.0, 65));
+    const auto cont = solve_steady(problem(200.0, 10.0, 1.0, 65), &light);
+    ASSERT_TRUE(direct.converged && cont.converged) << direct.reason << cont.reason;
+    EXPECT_NEAR(cont.delta_inf, direct.delta_inf, 1e-4);
+    EXPECT_NEAR(cont.hc, direct.hc, 1e-4);
+}
+
+TEST(EhlSteady, DomainRuleIsRecordedAndOverridable) {
+    const Domain lo = default_domain(20.0, 10.0, 0.22), hi = default_domain(500.0, 10.0, 0.22);
+    EXPECT_LT(lo.x_in, hi.x_in); // small M: longer inlet (numerical starvation)
+    EXPECT_LE(hi.x_in, -4.5);
+    EXPECT_DOUBLE_EQ(default_domain(200.0, 10.0, 1.0).x_in, -4.5); // standard domain at moderate loads
+    auto p = problem(200.0, 10.0, 1.0, 33);
+    p.max_cycles = 2;
+    p.domain = Domain{-5.0, 2.0, 2.5};
+    const auto s = solve_steady(p);
+    EXPECT_DOUBLE_EQ(s.domain.x_in, -5.0);
+    EXPECT_DOUBLE_EQ(s.X.front(), -5.0);
+    EXPECT_DOUBLE_EQ(s.X.back(), 2.0);
+    EXPECT_DOUBLE_EQ(s.Y.back(), 2.5);
+}
