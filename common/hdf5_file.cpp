@@ -304,7 +304,9 @@ std::string File::attribute_string(const std::string& path, const std::string& n
     if (H5Tis_variable_str(type.get()) > 0) {
         char* buf = nullptr;
         Handle mem(H5Tcopy(H5T_C_S1));
-        H5Tset_size(mem.get(), H5T_VARIABLE);
+        if (!mem.valid() || H5Tset_size(mem.get(), H5T_VARIABLE) < 0 ||
+            H5Tset_cset(mem.get(), H5Tget_cset(type.get())) < 0)
+            fail(path + "@" + name, "cannot build string type");
         if (H5Aread(a.get(), mem.get(), &buf) < 0) fail(path + "@" + name, "cannot read attribute");
         std::string s = buf ? buf : "";
         H5free_memory(buf);

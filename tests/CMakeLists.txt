@@ -1,3 +1,10 @@
 add_subdirectory(common)
 add_subdirectory(ehl)
 add_subdirectory(bearing)
+
+# Malformed inputs across both tools: each must fail cleanly (issue 8).
+ehlb_add_script_test(BadInputs.Corpus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_bad_inputs.sh $<TARGET_FILE:bearing_sim> $<TARGET_FILE:ehl_tables>
+          ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs
+  LABELS unit
+  TIMEOUT 300)
