@@ -102,7 +102,8 @@ int LineRelaxer::sweep(Level& lv, const Physics& phys, const RelaxParams& prm) {
             const int t = i - 1;
             const double ee = 0.5 * (eps[c] + eps[c + 1]), ew = 0.5 * (eps[c] + eps[c - 1]);
             const double en = 0.5 * (eps[c] + eps[c + nx]), es = 0.5 * (eps[c] + eps[c - nx]);
-            const auto w = wedge_weights(i);
+            const std::array<double, 3> w =
+                prm.first_order_jacobian ? std::array<double, 3>{1.0, -1.0, 0.0} : wedge_weights(i);
             // wedge weights per upstream node s (q = rho H at i - s), incl. the squeeze term at s = 0
             double ws[3];
             for (int s = 0; s < 3; ++s) ws[s] = (w[s] != 0.0) ? w[s] * ihx * rho[c - s] : 0.0;

@@ -20,6 +20,8 @@ struct RelaxParams {
     double xi_threshold = 3.0; ///< Gauss-Seidel where Poiseuille diagonal >= (xi_threshold/kappa) rho K00/hx [-]
     bool distribute_to_gs_only_jd = true; ///< Jacobi distributive changes are distributed only onto
                                           ///< Jacobi distributive neighbours (false: all four)
+    bool first_order_jacobian = false;    ///< line Jacobian of the wedge from first-order upwind (the
+                                          ///< residual stays second order: a defect-correction smoother)
     bool update_next_line_film = true;    ///< add the local film response of a line's Gauss-Seidel changes
                                           ///< to the next line before relaxing it
     double max_change = 0.5;   ///< safeguard: |Newton change| per node and sweep limited to this [-]

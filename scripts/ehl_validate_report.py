@@ -146,6 +146,29 @@ def main():
             print(table(["M", "L", "status", "Delta_inf", "fit", "dev", "hc", "domain X x Y_half", "cycles", "wall [s]"], rows))
             if bias:
                 print("\nLargest |dev| %.4f, mean dev %+.4f over %d converged cases.\n" % (worst, sum(bias) / len(bias), len(bias)))
+    if fits:
+        print("### Compact: Delta_inf - fit (rows M, columns L; `n/c` = not converged, value at stop in brackets)\n")
+        for k in (1.0, 0.22, 0.05):
+            sub = [r for r in fits if abs(r["kappa"] - k) < 1e-12]
+            if not sub:
+                continue
+            Ls = sorted({r["L"] for r in sub})
+            Ms = sorted({r["M"] for r in sub})
+            rows = []
+            for M in Ms:
+                row = ["%g" % M]
+                for L in Ls:
+                    c = [r for r in sub if r["M"] == M and r["L"] == L]
+                    if not c:
+                        row.append("")
+                        continue
+                    r = c[0]
+                    d = r["delta_inf"] - delta_fit(M, L, k)
+                    row.append(("%+.4f" % d) if r.get("converged") else ("n/c (%+.3f)" % d))
+                rows.append(row)
+            print("kappa = %g:\n" % k)
+            print(table(["M \\ L"] + ["%g" % L for L in Ls], rows))
+            print()
     clo = load(outdir, "closure")
     if clo:
         print("## Closure sensitivity: Delta_inf for alpha_ref halved and doubled (p_h = alpha_bar/alpha_ref)\n")
