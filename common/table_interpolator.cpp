@@ -75,13 +75,18 @@ TableField::TableField(const EhlTable& t, const std::vector<double>& values, con
                 ta = y1 - tb * lnM_[i1];
                 return std::isfinite(ta) && std::isfinite(tb);
             };
-            if (nM >= 2) {
-                ln.upper_ok = tail(nM - 2, nM - 1, ln.upper_a, ln.upper_b);
-                ln.lower_ok = tail(1, 0, ln.lower_a, ln.lower_b);
+            ln.first = 0;
+            while (ln.first + 1 < nM && !ln.valid[ln.first]) ++ln.first;
+            ln.last = nM - 1;
+            while (ln.last > 0 && !ln.valid[ln.last]) --ln.last;
+            if (nM >= 2 && ln.last > ln.first) {
+                const std::size_t a = ln.first, b = ln.last;
+                ln.upper_ok = tail(b - 1, b, ln.upper_a, ln.upper_b);
+                ln.lower_ok = tail(a + 1, a, ln.lower_a, ln.lower_b);
                 // Matching end slopes make the join C1.
                 const bool linear_y = kind_ == Kind::approach && !ln.log1m;
-                if (ln.upper_ok) ln.slope[nM - 1] = linear_y ? -ln.upper_b * (1.0 - ln.y[nM - 1]) : ln.upper_b;
-                if (ln.lower_ok) ln.slope[0] = linear_y ? -ln.lower_b * (1.0 - ln.y[0]) : ln.lower_b;
+                if (ln.upper_ok) ln.slope[b] = linear_y ? -ln.upper_b * (1.0 - ln.y[b]) : ln.upper_b;
+                if (ln.lower_ok) ln.slope[a] = linear_y ? -ln.lower_b * (1.0 - ln.y[a]) : ln.lower_b;
             }
         }
     }
@@ -101,7 +106,7 @@ TableSample TableField::line_value(const Line& ln, double lnM, std::size_t, std:
             s.dlnM = b * s.value;
         }
     };
-    if (nM == 1 || lnM > lnM_.back()) {
+    if (nM == 1 || lnM > lnM_[ln.last]) {
         if (!ln.upper_ok) {
             ok = false;
             return s;
@@ -110,7 +115,7 @@ TableSample TableField::line_value(const Line& ln, double lnM, std::size_t, std:
         s.flags |= contact_flag_M_above_fit;
         return s;
     }
-    if (lnM < lnM_.front()) {
+    if (lnM < lnM_[ln.first]) {
         if (!ln.lower_ok) {
             ok = false;
             return s;

@@ -4,7 +4,8 @@
 /// ln kappa (linear in the data, so d/d ln M is exact). Along M, Delta_inf is interpolated as
 /// ln(1 - Delta_inf) (exactly linear in ln M for the paper's form 1 - p M^q) wherever the line has
 /// Delta_inf < 1, else as is; the damping as ln C. Beyond the tabulated M range the line is continued
-/// by the power law through its two end points (1 - p M^q, resp. C = r M^s), joined C1 and flagged. Outside the L or kappa range: an
+/// by the power law through its two end points (1 - p M^q, resp. C = r M^s), joined C1 and flagged; a
+/// line whose last (or first) cases did not converge starts its tail at its last (first) valid case. Outside the L or kappa range: an
 /// error, unless clamping is requested. Cases that did not converge are never used: a query that needs
 /// one throws, naming the case.
 
@@ -53,6 +54,7 @@ private:
         std::vector<char> valid;
         bool log1m = false;        ///< approach lines: y = ln(1 - Delta_inf)
         // tails: y = a + b lnM in transformed space of the tail (approach: ln(1 - y) = ln p + q lnM)
+        std::size_t first = 0, last = 0; ///< first and last valid node (tails start there)
         bool lower_ok = false, upper_ok = false;
         double lower_a = 0, lower_b = 0, upper_a = 0, upper_b = 0;
     };

@@ -236,6 +236,14 @@ TEST(TableField, RangeErrorsAndFailedCases) {
     EXPECT_THROW(fb.evaluate(Mbad, t.L()[5], 1.0), Error);
     EXPECT_FALSE(fb.covers(Mbad, t.L()[5], 1.0));
     EXPECT_TRUE(fb.covers(t.M()[2], t.L()[5], 1.0));
+    // Failed cases at the top of a line: the tail starts at the last valid case (flagged).
+    EhlTable u = fit_table(12);
+    for (std::size_t iM = 9; iM < 12; ++iM) u.status[u.index(6, 5, iM)] = 1;
+    const TableField fu(u, u.delta_inf, u.status, TableField::Kind::approach, "d");
+    const double Mtop = u.M()[10];
+    const TableSample st = fu.evaluate(Mtop, u.L()[5], 1.0);
+    EXPECT_TRUE(st.flags & contact_flag_M_above_fit);
+    EXPECT_NEAR(st.value, delta_inf_fit(Mtop, u.L()[5], 1.0, MRange::power_law).value, 1e-12); // eq 6 is a power law: exact tail
 }
 
 TEST(TableContactLaw, AgreesWithTheFitItWasMadeFrom) {
