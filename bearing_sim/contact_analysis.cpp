@@ -1,5 +1,6 @@
 #include "bearing_sim/contact_analysis.hpp"
 
+#include "bearing_sim/contact_laws.hpp"
 #include "bearing_sim/kinematics.hpp"
 #include "common/contact_law.hpp"
 #include "common/ehl_fits.hpp"
@@ -25,8 +26,12 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
                                 c.stiffness});
     }
     const common::Lubricant lub = cfg.lubricant;
+    BearingConfig lub_cfg = cfg;
+    if (lub_cfg.contact.model == ContactModel::dry) lub_cfg.contact.model = ContactModel::ehl_fit;
+    if (lub_cfg.contact.damping == ContactDamping::none || lub_cfg.contact.damping == ContactDamping::fixed)
+        lub_cfg.contact.damping = ContactDamping::eq11;
     const ApproachFunction ehl = [&](const common::HertzGeometry& g, double load, double u_s) {
-        return common::EhlFitLaw(g, lub).approach_from_load(load, u_s);
+        return make_contact_law(lub_cfg, g)->approach_from_load(load, u_s);
     };
     for (double rpm : cfg.sweep.speeds()) {
         if (rpm <= 0.0) {
@@ -37,18 +42,18 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
         const RigidAxialEquilibrium e = rigid_axial_equilibrium(geom, mat, Fa, w, ehl);
         for (bool inner : {true, false}) {
             const common::HertzGeometry g = contact_hertz_geometry(geom, mat, inner, alpha);
-            const common::EhlFitLaw law(g, lub);
+            const auto law = make_contact_law(lub_cfg, g);
             const double us = sum_velocity(geom, w, alpha);
             const common::MoesParameters mp = common::moes_parameters(Q, g.e_prime, g.Rx, lub.eta0, lub.alpha, us);
-            const double d_ehl = law.approach_from_load(Q, us);
-            const common::ContactResponse r = law.evaluate(d_ehl, 0.0, us);
+            const double d_ehl = law->approach_from_load(Q, us);
+            const common::ContactResponse r = law->evaluate(d_ehl, 0.0, us);
             ContactSpeedRow row{};
             row.speed_rpm = rpm;
             row.race = inner ? "inner" : "outer";
             row.u_s = us;
             row.M = mp.M;
             row.L = mp.L;
-            row.delta_inf = common::delta_inf_fit(mp.M, mp.L, g.kappa, common::MRange::power_law).value;
+            row.delta_inf = d_ehl / common::hertz_approach_from_load(g, Q);
             row.approach_ehl = d_ehl;
             row.stiffness_dry = common::hertz_contact(g, Q).stiffness;
             row.stiffness_ehl = r.stiffness;
@@ -61,6 +66,27 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
         }
     }
     return out;
+}
+
+std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alpha, double Q, double rpm, int points) {
+    BearingConfig lub_cfg = cfg;
+    if (lub_cfg.contact.model == ContactModel::dry) lub_cfg.contact.model = ContactModel::ehl_fit;
+    lub_cfg.contact.damping = ContactDamping::none;
+    const common::HertzGeometry g = contact_hertz_geometry(cfg.geometry, cfg.materials, true, alpha);
+    const auto law = make_contact_law(lub_cfg, g);
+    const common::DryHertzLaw dry(g);
+    const double us = sum_velocity(cfg.geometry, rpm_to_rad_s(rpm), alpha);
+    // From the approach at 1 % of the load (deep in the film) to that at 3 x the load.
+    const double d0 = law->approach_from_load(0.01 * Q, us);
+    const double d1 = law->approach_from_load(3.0 * Q, us);
+    std::vector<StiffnessPoint> v;
+    for (int i = 0; i < points; ++i) {
+        const double d = d0 + (d1 - d0) * i / (points - 1);
+        const common::ContactResponse e = law->evaluate(d, 0.0, us);
+        const common::ContactResponse h = dry.evaluate(d, 0.0, us);
+        v.push_back({rpm, d, e.force, e.stiffness, h.force, h.stiffness, e.L});
+    }
+    return v;
 }
 
 namespace {

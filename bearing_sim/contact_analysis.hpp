@@ -47,8 +47,23 @@ struct ContactAnalysis {
     std::vector<double> skipped_speeds; ///< sweep speeds <= 0 (dry: no lubricated quantities)
 };
 
+/// One point of a contact stiffness curve (Figure 5).
+struct StiffnessPoint {
+    double speed_rpm;
+    double approach;       ///< [m]
+    double force_ehl;      ///< [N]
+    double stiffness_ehl;  ///< [N/m]
+    double force_dry;      ///< [N]
+    double stiffness_dry;  ///< [N/m]
+    double L;              ///< Moes L of the curve (constant along it) [-]
+};
+
+/// Stiffness of the inner contact vs approach at a speed, EHL (the configured law; the fits for dry
+/// configs) and dry Hertz, from the approach at 1 % of Q to that at 3 Q (paper Figure 5).
+std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alpha, double Q, double rpm, int points);
+
 /// Runs the analysis for a configuration (uses geometry, materials, lubricant, operating.axial_load,
-/// the sweep; the EHL quantities use the paper's fits).
+/// the sweep; the EHL quantities use the configured law - the paper's fits when contact.model = dry).
 ContactAnalysis run_contact_analysis(const BearingConfig& cfg);
 
 /// Tables of the analysis (static contacts; speed rows).

@@ -21,6 +21,11 @@ ContactResponse DryHertzLaw::evaluate(double delta, double delta_rate, double u_
     return r;
 }
 
+double DryHertzLaw::approach_from_load(double load, double u_s) const {
+    require_non_negative("u_s", u_s, "m/s");
+    return hertz_approach_from_load(g_, load);
+}
+
 EhlFitLaw::EhlFitLaw(const HertzGeometry& g, const Lubricant& lub, DampingModel damping)
     : g_(g), lub_(lub), damping_(damping) {
     validate(lub_);

@@ -43,6 +43,9 @@ public:
     virtual std::string name() const = 0;
     /// The contact's Hertzian geometry.
     virtual const HertzGeometry& geometry() const = 0;
+    /// Approach delta [m] at spring force f > 0 [N] and sum velocity u_s >= 0 [m/s] (the explicit
+    /// direction of the law, eq 7 for the EHL laws).
+    virtual double approach_from_load(double load, double u_s) const = 0;
 };
 
 /// Dry Hertz: f = k_hertz delta^1.5 for delta > 0, zero force and stiffness otherwise, no damping.
@@ -52,6 +55,7 @@ public:
     ContactResponse evaluate(double delta, double delta_rate, double u_s) const override;
     std::string name() const override { return "dry"; }
     const HertzGeometry& geometry() const override { return g_; }
+    double approach_from_load(double load, double u_s) const override;
 
 private:
     HertzGeometry g_;
@@ -76,7 +80,7 @@ public:
     const HertzGeometry& geometry() const override { return g_; }
 
     /// Approach delta [m] at load f [N] and sum velocity u_s [m/s] (the explicit direction of eq 7).
-    double approach_from_load(double load, double u_s) const;
+    double approach_from_load(double load, double u_s) const override;
 
 private:
     HertzGeometry g_;

@@ -44,7 +44,7 @@ public:
     std::string name() const override { return "ehl-table"; }
     const HertzGeometry& geometry() const override { return g_; }
     /// Approach [m] at load f [N] and u_s [m/s] (explicit direction of eq 7).
-    double approach_from_load(double load, double u_s) const;
+    double approach_from_load(double load, double u_s) const override;
 
 private:
     HertzGeometry g_;
