@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -150,6 +151,14 @@ void SweepJournal::open_part(int writer) {
 
 void SweepJournal::append(const CaseRecord& r) {
     if (fd_ < 0) throw common::Error("journal: no part file open");
+    // Fault injection for tests where a small file system cannot be mounted: behave as a full disk
+    // after EHLB_SWEEP_DISK_FULL_AFTER records.
+    static const long full_after = [] {
+        const char* v = std::getenv("EHLB_SWEEP_DISK_FULL_AFTER");
+        return v ? std::atol(v) : -1L;
+    }();
+    if (full_after >= 0 && appended_++ >= full_after)
+        throw common::Error("journal part " + part_.string() + ": write failed (disk full?): " + std::strerror(ENOSPC));
     const std::string line = to_json_line(r);
     std::size_t done = 0;
     while (done < line.size()) {

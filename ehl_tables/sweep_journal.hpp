@@ -49,6 +49,7 @@ private:
     explicit SweepJournal(std::filesystem::path dir) : dir_(std::move(dir)) {}
     std::filesystem::path dir_;
     int fd_ = -1;
+    long appended_ = 0;
     std::filesystem::path part_;
 };
 

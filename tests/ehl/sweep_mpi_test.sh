@@ -58,6 +58,56 @@ echo "== resume on 2 ranks to completion"
 mpirun -n 2 "$exe" sweep "$work/tiny.toml" --out "$work/res.h5" --resume
 compare "$work/one.h5" "$work/res.h5"
 test ! -e "$work/res.h5.journal"
+echo "== random kills: 4 runs killed at random points (seeded), then resumed to completion"
+RANDOM=20261213
+rm -rf "$work/rnd.h5" "$work/rnd.h5.journal"
+first=1
+for k in 1 2 3 4; do
+    n=$((RANDOM % 3 + 1))
+    r=$((RANDOM % 2))
+    ranks=$((RANDOM % 2 + 1))
+    resume=()
+    [ $first -eq 0 ] && resume=(--resume)
+    first=0
+    echo "   kill $k: rank $r after $n cases, $ranks rank(s)"
+    set +e
+    if [ "$ranks" -eq 1 ]; then
+        EHLB_SWEEP_KILL_AFTER=$n "$exe" sweep "$work/tiny.toml" --out "$work/rnd.h5" "${resume[@]}" > /dev/null 2>&1
+    else
+        EHLB_SWEEP_KILL_AFTER=$n EHLB_SWEEP_KILL_RANK=$r mpirun -n 2 "$exe" sweep "$work/tiny.toml" --out "$work/rnd.h5" \
+            "${resume[@]}" > /dev/null 2>&1
+    fi
+    set -e
+    [ -e "$work/rnd.h5" ] && break
+done
+if [ ! -e "$work/rnd.h5" ]; then
+    mpirun -n 2 "$exe" sweep "$work/tiny.toml" --out "$work/rnd.h5" --resume
+fi
+compare "$work/one.h5" "$work/rnd.h5"
+echo "== disk full: the journal write fails with a clear error, finished cases survive, resume completes"
+full="$work/fullfs"
+mkdir -p "$full"
+if mount -t tmpfs -o size=8k tmpfs "$full" 2> /dev/null; then
+    trap 'umount "$full" 2> /dev/null || true' EXIT
+    echo "   real full file system: 8 KiB tmpfs"
+    limit=()
+else
+    echo "   cannot mount a small file system here: injected ENOSPC after 3 records"
+    limit=(env EHLB_SWEEP_DISK_FULL_AFTER=3)
+fi
+set +e
+"${limit[@]}" "$exe" sweep "$work/tiny.toml" --out "$full/full.h5" > "$work/full.txt" 2>&1
+rc=$?
+set -e
+test $rc -ne 0 || { echo "expected the run on a full disk to fail"; exit 1; }
+grep -q "write failed (disk full?)" "$work/full.txt" || { cat "$work/full.txt"; exit 1; }
+test ! -e "$full/full.h5"
+saved=$(cat "$full"/full.h5.journal/part-*.jsonl | wc -l)
+echo "   journaled before the disk filled: $saved"
+test "$saved" -ge 1
+mountpoint -q "$full" && mount -o remount,size=1m "$full"
+"$exe" sweep "$work/tiny.toml" --out "$full/full.h5" --resume
+compare "$work/one.h5" "$full/full.h5"
 echo "== a changed config cannot resume a foreign journal"
 mkdir -p "$work/x" && cp "$work/tiny.toml" "$work/x/"
 set +e
