@@ -2,6 +2,7 @@
 option(EHLB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(EHLB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EHLB_WERROR "Treat warnings as errors" OFF)
+option(EHLB_FUZZ "Build the libFuzzer harnesses (clang only; see scripts/fuzz.sh)" OFF)
 
 add_library(project_options INTERFACE)
 add_library(ehlb::options ALIAS project_options)

@@ -34,6 +34,12 @@ const common::ConfigSchema& sweep_schema() {
                0.0, 1e-6, true);
         s.real("solver.z", common::roelands_z_default, "", "Roelands index z", 0.0, 2.0, true);
         s.real("solver.p0", common::roelands_p0_default, "Pa", "Roelands reference pressure p0", 0.0, 1e12, true);
+        s.integer("solver.fine_grid", 0,
+                  "finer grid (2^k + 1) for the high-load cases M >= solver.fine_grid_M, whose thin films need "
+                  "it (0: solver.grid everywhere)",
+                  0, 4097);
+        s.real("solver.fine_grid_M", 1000.0, "", "load parameter from which solver.fine_grid is used", 0.0, 1e9,
+               true);
         s.integer("solver.max_cycles", d.max_cycles, "multigrid cycles on the finest grid", 1, 100000);
         s.real("solver.tol_residual", d.tol_residual, "", "mean |Reynolds residual| tolerance", 0.0, 1.0, true);
         s.real("solver.tol_force", d.tol_force, "", "force-balance tolerance |1 - 3/(2 pi) int P|", 0.0, 1.0, true);
@@ -77,6 +83,12 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
         int g = p.grid - 1;
         if (g < 16 || (g & (g - 1)) != 0) cfg.fail("solver.grid", "must be 2^k + 1 (17, 33, 65, 129, 257, ...)");
     }
+    s.fine_grid = static_cast<int>(cfg.integer("solver.fine_grid"));
+    s.fine_grid_M = cfg.real("solver.fine_grid_M");
+    if (s.fine_grid != 0) {
+        int g = s.fine_grid - 1;
+        if (g < 16 || (g & (g - 1)) != 0) cfg.fail("solver.fine_grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
+    }
     p.viscosity = common::parse_viscosity_model(cfg.string("solver.viscosity"), "solver.viscosity");
     p.density = common::parse_density_model(cfg.string("solver.density"), "solver.density");
     p.alpha_ref = cfg.real("solver.alpha_ref");
@@ -110,6 +122,13 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
 }
 
 } // namespace
+
+std::string SweepConfig::grid_rule() const {
+    std::string r = std::to_string(solver.grid) + "^2";
+    if (fine_grid > 0)
+        r += ", " + std::to_string(fine_grid) + "^2 for M >= " + common::format_value(fine_grid_M);
+    return r;
+}
 
 SweepConfig load_sweep_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
     return build(common::parse_config_file(sweep_schema(), path, overrides), path.string());

@@ -18,6 +18,12 @@ struct SweepConfig {
     std::vector<double> kappa;  ///< ellipticities, strictly increasing, in [0.03, 1] [-]
     SteadyProblem solver;       ///< template of every case (M, L, kappa overwritten per case)
     bool retry = true;          ///< retry a failed case once from a converged neighbour
+    int fine_grid = 0;          ///< grid of the high-load cases (0: solver.grid everywhere) [-]
+    double fine_grid_M = 0.0;   ///< cases with M >= this use fine_grid [-]
+    /// Grid of a case with load parameter M.
+    int grid_for(double M) const { return fine_grid > 0 && M >= fine_grid_M ? fine_grid : solver.grid; }
+    /// Text of the grid rule recorded in the table.
+    std::string grid_rule() const;
     std::string domain_rule;    ///< description of the domain rule recorded in the table
     std::string effective_toml; ///< every key, as used
     std::string source;         ///< config file name

@@ -217,9 +217,9 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
     KillSwitch kill(rank);
 
     if (rank == 0) {
-        std::fprintf(stderr, "sweep: %zu cases (%zu M x %zu L x %zu kappa), %zu already journaled, %zu to run on %d rank%s, grid %d^2\n",
+        std::fprintf(stderr, "sweep: %zu cases (%zu M x %zu L x %zu kappa), %zu already journaled, %zu to run on %d rank%s, grids %s\n",
                      cfg.cases(), cfg.M.size(), cfg.L.size(), cfg.kappa.size(), already, pending.size(), size,
-                     size > 1 ? "s" : "", cfg.solver.grid);
+                     size > 1 ? "s" : "", cfg.grid_rule().c_str());
         Progress progress(cfg.cases(), already);
         Queue queue(schedule_order(cfg, pending));
         if (size > 1 && mpi.threads()) {

@@ -39,6 +39,7 @@ SteadyProblem problem_of(const SweepConfig& cfg, const CaseSpec& c) {
     p.M = c.M;
     p.L = c.L;
     p.kappa = c.kappa;
+    p.grid = cfg.grid_for(c.M);
     p.domain.reset();
     return p;
 }
@@ -122,7 +123,7 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
     std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     m.created = buf;
     m.grid = cfg.solver.grid;
-    m.domain_rule = cfg.domain_rule;
+    m.domain_rule = cfg.domain_rule + "; grids " + cfg.grid_rule();
     m.viscosity = common::to_string(cfg.solver.viscosity);
     m.density = common::to_string(cfg.solver.density);
     m.z = cfg.solver.z;

@@ -8,3 +8,7 @@ ehlb_add_script_test(BadInputs.Corpus
           ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs
   LABELS unit
   TIMEOUT 300)
+
+if(EHLB_FUZZ)
+  add_subdirectory(fuzz)
+endif()
