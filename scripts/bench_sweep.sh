@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Sweep throughput benchmark (issue 5): the same small sweep (48 converging cases at 65^2) on 1 and 2
+# ranks; prints cases per minute, the speed-up, and the scheduling overhead per case
+# (wall x ranks - sum of case solve times) / cases, relative to the mean case time.
+# usage: scripts/bench_sweep.sh [ehl_tables]   (run on an otherwise idle machine)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+exe="${1:-build/release/ehl_tables/ehl_tables}"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cat > "$work/bench.toml" <<'TOML'
+[axes]
+M = [20.0, 30.0, 50.0, 70.0, 100.0, 150.0]
+L = [2.5, 5.0, 10.0, 15.0]
+kappa = [0.2, 1.0]
+[solver]
+grid = 65
+[sweep]
+retry = false
+TOML
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+run() {
+    local ranks=$1 out="$work/t$1.h5"
+    local t0=$(date +%s.%N)
+    if [ "$ranks" -eq 1 ]; then "$exe" sweep "$work/bench.toml" --out "$out" 2> /dev/null
+    else mpirun -n "$ranks" --oversubscribe "$exe" sweep "$work/bench.toml" --out "$out" 2> /dev/null; fi
+    local t1=$(date +%s.%N)
+    /usr/bin/python3 - "$out" "$ranks" "$t0" "$t1" <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r"); ranks = int(sys.argv[2]); wall = float(sys.argv[4]) - float(sys.argv[3])
+w = f["/stiffness/wall_s"][()].ravel(); st = f["/stiffness/status"][()].ravel()
+n = w.size; solve = w.sum()
+over = (wall * ranks - solve) / n
+print(f"{ranks} rank(s): {n} cases ({(st == 0).sum()} converged) in {wall:.2f} s = {60 * n / wall:.1f} cases/min; "
+      f"mean case {solve / n:.3f} s; overhead per case {over:.4f} s = {100 * over / (solve / n):.2f} % "
+      f"(includes MPI start-up and table writing)")
+print(f"WALL {wall}")
+PY
+}
+w1=$(run 1 | tee /dev/stderr | sed -n 's/^WALL //p')
+w2=$(run 2 | tee /dev/stderr | sed -n 's/^WALL //p')
+/usr/bin/python3 -c "print(f'speed-up on 2 ranks: {$w1 / $w2:.2f}')"
