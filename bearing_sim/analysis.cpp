@@ -9,8 +9,9 @@ namespace bearing {
 
 RingSection ring_section_of(const BearingConfig& cfg) {
     const BearingGeometry& g = cfg.geometry;
-    return RingSection::deep_groove_outer(g.outer_diameter, g.width, g.outer_shoulder_diameter, g.pitch_diameter,
-                                          g.ball_diameter, g.outer_conformity, g.radial_clearance);
+    return RingSection::deep_groove_outer(g.outer_diameter, g.width, g.outer_shoulder_diameter,
+                                          g.pitch_diameter, g.ball_diameter, g.outer_conformity,
+                                          g.radial_clearance);
 }
 
 std::shared_ptr<const OuterRing> build_outer_ring(const BearingConfig& cfg) {
@@ -35,7 +36,8 @@ StaticResult run_static(BearingModel& model) {
 std::vector<std::string> mode_keys(const std::vector<BearingMode>& modes) {
     std::map<std::string, int> rank;
     std::vector<std::string> keys;
-    for (const auto& m : modes) keys.push_back(m.label + " " + std::to_string(++rank[m.label]));
+    for (const auto& m : modes)
+        keys.push_back(m.label + " " + std::to_string(++rank[m.label]));
     return keys;
 }
 

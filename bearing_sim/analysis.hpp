@@ -31,19 +31,19 @@ std::vector<std::string> mode_keys(const std::vector<BearingMode>& modes);
 /// One speed of the sweep.
 struct SweepPoint {
     double speed_rpm = 0.0;
-    std::vector<double> f_lubricated;   ///< per tracked mode [Hz] (0 where not found)
-    std::vector<double> f_dry;          ///< per tracked mode, dry contacts [Hz]
-    double alpha_inner = 0.0, alpha_outer = 0.0;       ///< mean contact angles, centrifugal on [rad]
+    std::vector<double> f_lubricated;                      ///< per tracked mode [Hz] (0 where not found)
+    std::vector<double> f_dry;                             ///< per tracked mode, dry contacts [Hz]
+    double alpha_inner = 0.0, alpha_outer = 0.0;           ///< mean contact angles, centrifugal on [rad]
     double alpha_inner_nocf = 0.0, alpha_outer_nocf = 0.0; ///< centrifugal off [rad]
-    double force_inner = 0.0, force_outer = 0.0;       ///< mean contact forces, centrifugal on [N]
+    double force_inner = 0.0, force_outer = 0.0;           ///< mean contact forces, centrifugal on [N]
     double force_inner_nocf = 0.0, force_outer_nocf = 0.0; ///< centrifugal off [N]
-    double alpha_dry = 0.0, force_dry = 0.0;           ///< dry, centrifugal on, mean inner [rad], [N]
-    double axial_stiffness = 0.0;                      ///< lubricated, centrifugal on [N/m]
-    double wall_s = 0.0;                               ///< time of this point [s]
+    double alpha_dry = 0.0, force_dry = 0.0;               ///< dry, centrifugal on, mean inner [rad], [N]
+    double axial_stiffness = 0.0;                          ///< lubricated, centrifugal on [N/m]
+    double wall_s = 0.0;                                   ///< time of this point [s]
 };
 
 struct SweepResult {
-    std::vector<std::string> keys;   ///< tracked modes (from the dry non-rotating bearing)
+    std::vector<std::string> keys; ///< tracked modes (from the dry non-rotating bearing)
     std::vector<SweepPoint> points;
 };
 

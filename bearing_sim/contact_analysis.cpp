@@ -22,8 +22,8 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
     for (bool inner : {true, false}) {
         const common::HertzGeometry g = contact_hertz_geometry(geom, mat, inner, alpha);
         const common::HertzContact c = common::hertz_contact(g, Q);
-        out.contacts.push_back({inner ? "inner" : "outer", g.Rx, g.Ry, g.kappa, c.a, c.b, c.p_h, c.approach,
-                                c.stiffness});
+        out.contacts.push_back(
+            {inner ? "inner" : "outer", g.Rx, g.Ry, g.kappa, c.a, c.b, c.p_h, c.approach, c.stiffness});
     }
     const common::Lubricant lub = cfg.lubricant;
     BearingConfig lub_cfg = cfg;
@@ -44,7 +44,8 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
             const common::HertzGeometry g = contact_hertz_geometry(geom, mat, inner, alpha);
             const auto law = make_contact_law(lub_cfg, g);
             const double us = sum_velocity(geom, w, alpha);
-            const common::MoesParameters mp = common::moes_parameters(Q, g.e_prime, g.Rx, lub.eta0, lub.alpha, us);
+            const common::MoesParameters mp =
+                common::moes_parameters(Q, g.e_prime, g.Rx, lub.eta0, lub.alpha, us);
             const double d_ehl = law->approach_from_load(Q, us);
             const common::ContactResponse r = law->evaluate(d_ehl, 0.0, us);
             ContactSpeedRow row{};
@@ -68,7 +69,8 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
     return out;
 }
 
-std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alpha, double Q, double rpm, int points) {
+std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alpha, double Q, double rpm,
+                                            int points) {
     BearingConfig lub_cfg = cfg;
     if (lub_cfg.contact.model == ContactModel::dry) lub_cfg.contact.model = ContactModel::ehl_fit;
     lub_cfg.contact.damping = ContactDamping::none;
@@ -90,12 +92,14 @@ std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alp
 }
 
 namespace {
-double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+double deg(double rad) {
+    return rad * 180.0 / std::numbers::pi;
+}
 } // namespace
 
 common::Table static_table(const ContactAnalysis& a) {
-    common::Table t({"race", "alpha_deg", "Q_N", "Rx_m", "Ry_m", "kappa", "a_m", "b_m", "p_h_Pa", "approach_m",
-                     "k_dry_N_per_m"});
+    common::Table t({"race", "alpha_deg", "Q_N", "Rx_m", "Ry_m", "kappa", "a_m", "b_m", "p_h_Pa",
+                     "approach_m", "k_dry_N_per_m"});
     for (const auto& c : a.contacts)
         t.row()
             .add(c.race)
@@ -113,8 +117,9 @@ common::Table static_table(const ContactAnalysis& a) {
 }
 
 common::Table speed_table(const ContactAnalysis& a) {
-    common::Table t({"speed_rpm", "race", "u_s_m_per_s", "M", "L", "delta_inf", "approach_ehl_m", "k_dry_N_per_m",
-                     "k_ehl_N_per_m", "C_eq11", "c_eq11_Ns_per_m", "alpha_ehl_deg", "Q_ehl_N", "fit_flags"});
+    common::Table t({"speed_rpm", "race", "u_s_m_per_s", "M", "L", "delta_inf", "approach_ehl_m",
+                     "k_dry_N_per_m", "k_ehl_N_per_m", "C_eq11", "c_eq11_Ns_per_m", "alpha_ehl_deg",
+                     "Q_ehl_N", "fit_flags"});
     for (const auto& r : a.rows)
         t.row()
             .add(r.speed_rpm)

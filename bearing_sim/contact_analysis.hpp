@@ -14,34 +14,34 @@ namespace bearing {
 
 /// Hertzian state of one contact at the dry equilibrium.
 struct ContactState {
-    std::string race;  ///< "inner" or "outer"
-    double Rx, Ry;     ///< [m]
-    double kappa;      ///< [-]
-    double a, b;       ///< semi-axes [m]
-    double p_h;        ///< [Pa]
-    double approach;   ///< [m]
-    double stiffness;  ///< dry contact stiffness [N/m]
+    std::string race; ///< "inner" or "outer"
+    double Rx, Ry;    ///< [m]
+    double kappa;     ///< [-]
+    double a, b;      ///< semi-axes [m]
+    double p_h;       ///< [Pa]
+    double approach;  ///< [m]
+    double stiffness; ///< dry contact stiffness [N/m]
 };
 
 /// One contact at one speed, at the dry equilibrium load and angle.
 struct ContactSpeedRow {
     double speed_rpm;
     std::string race;
-    double u_s;             ///< sum velocity [m/s]
-    double M, L;            ///< Moes parameters [-]
-    double delta_inf;       ///< fitted Delta_inf [-]
-    double approach_ehl;    ///< EHL approach at the dry-equilibrium load [m]
-    double stiffness_dry;   ///< [N/m]
-    double stiffness_ehl;   ///< [N/m]
-    double C_eq11;          ///< dimensionless damping of eq 11 [-]
-    double c_eq11;          ///< damping constant [N s/m]
-    double alpha_ehl;       ///< rigid-ring contact angle with EHL contacts [rad]
-    double load_ehl;        ///< rigid-ring ball load with EHL contacts [N]
-    unsigned flags;         ///< common::ContactFlag bits of the EHL law
+    double u_s;           ///< sum velocity [m/s]
+    double M, L;          ///< Moes parameters [-]
+    double delta_inf;     ///< fitted Delta_inf [-]
+    double approach_ehl;  ///< EHL approach at the dry-equilibrium load [m]
+    double stiffness_dry; ///< [N/m]
+    double stiffness_ehl; ///< [N/m]
+    double C_eq11;        ///< dimensionless damping of eq 11 [-]
+    double c_eq11;        ///< damping constant [N s/m]
+    double alpha_ehl;     ///< rigid-ring contact angle with EHL contacts [rad]
+    double load_ehl;      ///< rigid-ring ball load with EHL contacts [N]
+    unsigned flags;       ///< common::ContactFlag bits of the EHL law
 };
 
 struct ContactAnalysis {
-    RigidAxialEquilibrium dry;       ///< dry rigid-ring equilibrium
+    RigidAxialEquilibrium dry;          ///< dry rigid-ring equilibrium
     std::vector<ContactState> contacts; ///< inner, outer
     std::vector<ContactSpeedRow> rows;  ///< per positive sweep speed, inner then outer
     std::vector<double> skipped_speeds; ///< sweep speeds <= 0 (dry: no lubricated quantities)
@@ -50,17 +50,18 @@ struct ContactAnalysis {
 /// One point of a contact stiffness curve (Figure 5).
 struct StiffnessPoint {
     double speed_rpm;
-    double approach;       ///< [m]
-    double force_ehl;      ///< [N]
-    double stiffness_ehl;  ///< [N/m]
-    double force_dry;      ///< [N]
-    double stiffness_dry;  ///< [N/m]
-    double L;              ///< Moes L of the curve (constant along it) [-]
+    double approach;      ///< [m]
+    double force_ehl;     ///< [N]
+    double stiffness_ehl; ///< [N/m]
+    double force_dry;     ///< [N]
+    double stiffness_dry; ///< [N/m]
+    double L;             ///< Moes L of the curve (constant along it) [-]
 };
 
 /// Stiffness of the inner contact vs approach at a speed, EHL (the configured law; the fits for dry
 /// configs) and dry Hertz, from the approach at 1 % of Q to that at 3 Q (paper Figure 5).
-std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alpha, double Q, double rpm, int points);
+std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alpha, double Q, double rpm,
+                                            int points);
 
 /// Runs the analysis for a configuration (uses geometry, materials, lubricant, operating.axial_load,
 /// the sweep; the EHL quantities use the configured law - the paper's fits when contact.model = dry).

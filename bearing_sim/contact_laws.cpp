@@ -19,9 +19,11 @@ std::shared_ptr<const common::EhlTableSource> table_source(const std::string& pa
     return p;
 }
 
-std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg, const common::HertzGeometry& g) {
+std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg,
+                                                     const common::HertzGeometry& g) {
     switch (cfg.contact.model) {
-    case ContactModel::dry: return std::make_unique<common::DryHertzLaw>(g);
+    case ContactModel::dry:
+        return std::make_unique<common::DryHertzLaw>(g);
     case ContactModel::ehl_fit:
         return std::make_unique<common::EhlFitLaw>(g, cfg.lubricant,
                                                    cfg.contact.damping == ContactDamping::eq11
@@ -32,7 +34,8 @@ std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg, c
         const D d = cfg.contact.damping == ContactDamping::table  ? D::table
                     : cfg.contact.damping == ContactDamping::eq11 ? D::eq11
                                                                   : D::none;
-        return std::make_unique<common::TableContactLaw>(g, cfg.lubricant, table_source(cfg.contact.table_path), d);
+        return std::make_unique<common::TableContactLaw>(g, cfg.lubricant,
+                                                         table_source(cfg.contact.table_path), d);
     }
     }
     throw common::Error("contact.model: unknown model");

@@ -14,6 +14,7 @@ namespace bearing {
 std::shared_ptr<const common::EhlTableSource> table_source(const std::string& path);
 
 /// The configured law for a contact of Hertz geometry `g`.
-std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg, const common::HertzGeometry& g);
+std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg,
+                                                     const common::HertzGeometry& g);
 
 } // namespace bearing

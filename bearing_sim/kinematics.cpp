@@ -23,10 +23,13 @@ RaceCurvature race_curvature(const BearingGeometry& g, Race race, double alpha) 
 }
 
 double ball_ring_modulus(const Materials& m) {
-    return common::reduced_modulus(m.ball_youngs_modulus, m.ball_poisson, m.ring_youngs_modulus, m.ring_poisson);
+    return common::reduced_modulus(m.ball_youngs_modulus, m.ball_poisson, m.ring_youngs_modulus,
+                                   m.ring_poisson);
 }
 
-double rpm_to_rad_s(double rpm) { return rpm * 2.0 * std::numbers::pi / 60.0; }
+double rpm_to_rad_s(double rpm) {
+    return rpm * 2.0 * std::numbers::pi / 60.0;
+}
 
 double cage_speed(const BearingGeometry& g, double shaft_speed, double alpha) {
     return 0.5 * shaft_speed * (1.0 - gamma_ratio(g, alpha));

@@ -3,7 +3,6 @@
 #include "common/error.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <numbers>
 
@@ -51,7 +50,8 @@ std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::Vec
     model.evaluate(x, Eigen::VectorXd::Zero(n), {nullptr, &K, nullptr, nullptr});
     const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Ks, model.mass());
-    if (es.info() != Eigen::Success) throw common::Error("bearing eigen-analysis failed (mass matrix not positive definite?)");
+    if (es.info() != Eigen::Success)
+        throw common::Error("bearing eigen-analysis failed (mass matrix not positive definite?)");
     std::vector<BearingMode> modes;
     for (int i = 0; i < n && static_cast<int>(modes.size()) < max_modes; ++i) {
         const double lam = es.eigenvalues()(i);

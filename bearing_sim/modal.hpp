@@ -7,19 +7,18 @@
 #include "bearing_sim/bearing_model.hpp"
 
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
 namespace bearing {
 
 struct BearingMode {
-    double f_hz = 0.0;            ///< natural frequency [Hz]
-    std::string label;            ///< tilting | axial | radial | flexural out-of-plane | flexural in-plane | ball | ...
-    int harmonic = 0;             ///< dominant circumferential harmonic of the ring motion
-    double ball_fraction = 0.0;   ///< share of the kinetic energy in the balls [-]
-    double axial_fraction = 0.0;  ///< share of the ring's kinetic energy in u_z [-]
-    Eigen::VectorXd shape;        ///< mass-normalised mode shape (x^T M x = 1)
+    double f_hz = 0.0; ///< natural frequency [Hz]
+    std::string label; ///< tilting | axial | radial | flexural out-of-plane | flexural in-plane | ball | ...
+    int harmonic = 0;  ///< dominant circumferential harmonic of the ring motion
+    double ball_fraction = 0.0;  ///< share of the kinetic energy in the balls [-]
+    double axial_fraction = 0.0; ///< share of the ring's kinetic energy in u_z [-]
+    Eigen::VectorXd shape;       ///< mass-normalised mode shape (x^T M x = 1)
 };
 
 /// Modes below f_max_hz [Hz] (at most max_modes), ascending. x: the static equilibrium.

@@ -31,8 +31,9 @@ Eigen::Matrix<double, Eigen::Dynamic, 5> CmsOuterRing::rigid_motions() const {
 
 std::string CmsOuterRing::description() const {
     const CmsOptions& o = cms_.options();
-    return "flexible (CMS: " + std::to_string(cms_.size()) + " coordinates, N_f = " + std::to_string(o.n_fourier) +
-           ", N_c = " + std::to_string(o.n_chebyshev) + ")";
+    return "flexible (CMS: " + std::to_string(cms_.size()) +
+           " coordinates, N_f = " + std::to_string(o.n_fourier) + ", N_c = " + std::to_string(o.n_chebyshev) +
+           ")";
 }
 
 RigidOuterRing::RigidOuterRing(const RingSection& section, double density) : section_(section) {
@@ -47,7 +48,8 @@ RigidOuterRing::RigidOuterRing(const RingSection& section, double density) : sec
     stiffness_ = Eigen::MatrixXd::Zero(5, 5);
 }
 
-void RigidOuterRing::raceway_map(double theta, double z, Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const {
+void RigidOuterRing::raceway_map(double theta, double z,
+                                 Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const {
     const double c = std::cos(theta), s = std::sin(theta);
     const double r = section_.raceway_radius(z);
     out.setZero();
@@ -64,7 +66,8 @@ Eigen::Matrix<double, Eigen::Dynamic, 5> RigidOuterRing::rigid_motions() const {
     return Eigen::Matrix<double, 5, 5>::Identity();
 }
 
-std::vector<HarmonicEnergy> RigidOuterRing::harmonic_energy(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+std::vector<HarmonicEnergy>
+RigidOuterRing::harmonic_energy(const Eigen::Ref<const Eigen::VectorXd>& q) const {
     std::vector<HarmonicEnergy> e(2);
     e[0].harmonic = 0;
     e[1].harmonic = 1;

@@ -8,7 +8,6 @@
 #include "bearing_sim/ring_section.hpp"
 
 #include <Eigen/Core>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,8 +25,10 @@ public:
     /// Reduced stiffness matrix [N/m] (free-free: singular).
     virtual const Eigen::MatrixXd& stiffness() const = 0;
     /// Raceway map at angle theta [rad] and axial raceway position z [m]: (u_r, u_z)^T = out q.
-    virtual void raceway_map(double theta, double z, Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const = 0;
-    /// Coordinates of the unit rigid motions (columns: x, y, z translation [1 m], rotations about x, y [1 rad]).
+    virtual void raceway_map(double theta, double z,
+                             Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const = 0;
+    /// Coordinates of the unit rigid motions (columns: x, y, z translation [1 m], rotations about x, y [1
+    /// rad]).
     virtual Eigen::Matrix<double, Eigen::Dynamic, 5> rigid_motions() const = 0;
     /// Per-harmonic, per-component (r, theta, z) mass-weighted content of q (harmonics 0 .. N).
     virtual std::vector<HarmonicEnergy> harmonic_energy(const Eigen::Ref<const Eigen::VectorXd>& q) const = 0;
@@ -48,7 +49,8 @@ public:
     int size() const override { return cms_.size(); }
     const Eigen::MatrixXd& mass() const override { return cms_.mass(); }
     const Eigen::MatrixXd& stiffness() const override { return cms_.stiffness(); }
-    void raceway_map(double theta, double z, Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const override {
+    void raceway_map(double theta, double z,
+                     Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const override {
         cms_.raceway_map(theta, z, out);
     }
     Eigen::Matrix<double, Eigen::Dynamic, 5> rigid_motions() const override;
@@ -72,7 +74,8 @@ public:
     int size() const override { return 5; }
     const Eigen::MatrixXd& mass() const override { return mass_; }
     const Eigen::MatrixXd& stiffness() const override { return stiffness_; }
-    void raceway_map(double theta, double z, Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const override;
+    void raceway_map(double theta, double z,
+                     Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const override;
     Eigen::Matrix<double, Eigen::Dynamic, 5> rigid_motions() const override;
     std::vector<HarmonicEnergy> harmonic_energy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
     const RingSection& section() const override { return section_; }

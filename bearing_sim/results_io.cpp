@@ -14,7 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+double deg(double rad) {
+    return rad * 180.0 / std::numbers::pi;
+}
 
 /// Refuses to write non-finite numbers into result files.
 void check_finite(const std::vector<double>& v, const std::string& what) {
@@ -39,13 +41,15 @@ std::string provenance(const BearingConfig& cfg, const std::string& command) {
 }
 
 void write_effective_config(const fs::path& dir, const BearingConfig& cfg, const std::string& command) {
-    common::write_text_atomic(dir / "effective_config.toml", "# " + provenance(cfg, command) + "\n" + cfg.effective_toml);
+    common::write_text_atomic(dir / "effective_config.toml",
+                              "# " + provenance(cfg, command) + "\n" + cfg.effective_toml);
 }
 
-void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingModel& model, const StaticResult& s) {
+void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingModel& model,
+                  const StaticResult& s) {
     common::Table t({"ball", "theta_deg", "alpha_inner_deg", "alpha_outer_deg", "Q_inner_N", "Q_outer_N",
-                     "approach_inner_m", "approach_outer_m", "k_inner_N_per_m", "k_outer_N_per_m", "u_s_m_per_s",
-                     "M_inner", "L_inner", "M_outer", "L_outer"});
+                     "approach_inner_m", "approach_outer_m", "k_inner_N_per_m", "k_outer_N_per_m",
+                     "u_s_m_per_s", "M_inner", "L_inner", "M_outer", "L_outer"});
     std::vector<double> ai, ao, fi, fo, di, dout, th;
     for (std::size_t i = 0; i < s.balls.size(); ++i) {
         const BallEval& b = s.balls[i];
@@ -74,18 +78,21 @@ void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingMo
         dout.push_back(b.outer.approach);
     }
     const std::string header = provenance(cfg, "static") + "\nring: " + model.ring().description() +
-                               "\nspeed " + common::format_value(model.speed_rpm()) + " rpm, axial stiffness " +
-                               common::format_value(s.axial_stiffness) + " N/m";
+                               "\nspeed " + common::format_value(model.speed_rpm()) +
+                               " rpm, axial stiffness " + common::format_value(s.axial_stiffness) + " N/m";
     common::write_text_atomic(dir / "static.csv", t.csv(header));
 
     const std::vector<double> x(s.x.data(), s.x.data() + s.x.size());
-    for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{&x, &th, &ai, &ao, &fi, &fo, &di, &dout}) check_finite(*v, "static.h5");
+    for (const std::vector<double>* v :
+         std::initializer_list<const std::vector<double>*>{&x, &th, &ai, &ao, &fi, &fo, &di, &dout})
+        check_finite(*v, "static.h5");
     common::TemporaryFile tmp(dir / "static.h5");
     {
         common::h5::File f = common::h5::File::create(tmp.path());
         write_common_attributes(f, cfg, "static");
         f.write("/state/x", x);
-        f.set_attribute("/state/x", "meaning", "outer-ring generalised coordinates, then (v, w) of each ball");
+        f.set_attribute("/state/x", "meaning",
+                        "outer-ring generalised coordinates, then (v, w) of each ball");
         f.set_attribute("/state/x", "unit", "m");
         f.write("/balls/theta", th);
         f.set_attribute("/balls/theta", "unit", "rad");
@@ -127,12 +134,13 @@ void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingMod
         f.push_back(modes[i].f_hz);
         labels += (i ? "," : "") + modes[i].label;
     }
-    common::write_text_atomic(dir / "modes.csv", t.csv(provenance(cfg, "modes") + "\nring: " +
-                                                       model.ring().description() + "\nspeed " +
-                                                       common::format_value(model.speed_rpm()) + " rpm"));
+    common::write_text_atomic(dir / "modes.csv",
+                              t.csv(provenance(cfg, "modes") + "\nring: " + model.ring().description() +
+                                    "\nspeed " + common::format_value(model.speed_rpm()) + " rpm"));
     check_finite(f, "modes.h5");
     std::vector<double> shapes;
-    for (const auto& m : modes) shapes.insert(shapes.end(), m.shape.data(), m.shape.data() + m.shape.size());
+    for (const auto& m : modes)
+        shapes.insert(shapes.end(), m.shape.data(), m.shape.data() + m.shape.size());
     check_finite(shapes, "modes.h5");
     common::TemporaryFile tmp(dir / "modes.h5");
     {
@@ -142,7 +150,8 @@ void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingMod
         h.set_attribute("/modes/f_hz", "unit", "Hz");
         h.set_attribute("/modes/f_hz", "labels", labels);
         h.write("/modes/shapes", shapes, {modes.size(), static_cast<std::size_t>(model.size())});
-        h.set_attribute("/modes/shapes", "meaning", "row i: mass-normalised shape of mode i (state layout of /state/x)");
+        h.set_attribute("/modes/shapes", "meaning",
+                        "row i: mass-normalised shape of mode i (state layout of /state/x)");
         h.set_attribute("/", "speed_rpm", model.speed_rpm());
         h.set_attribute("/", "ring_model", model.ring().description());
     }
@@ -150,9 +159,18 @@ void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingMod
 }
 
 void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResult& sw) {
-    std::vector<std::string> cols{"speed_rpm",       "alpha_inner_deg", "alpha_outer_deg",  "alpha_inner_nocf_deg",
-                                  "alpha_outer_nocf_deg", "alpha_dry_deg", "Q_inner_N",    "Q_outer_N",
-                                  "Q_inner_nocf_N",  "Q_outer_nocf_N",  "Q_dry_N",          "axial_stiffness_N_per_m"};
+    std::vector<std::string> cols{"speed_rpm",
+                                  "alpha_inner_deg",
+                                  "alpha_outer_deg",
+                                  "alpha_inner_nocf_deg",
+                                  "alpha_outer_nocf_deg",
+                                  "alpha_dry_deg",
+                                  "Q_inner_N",
+                                  "Q_outer_N",
+                                  "Q_inner_nocf_N",
+                                  "Q_outer_nocf_N",
+                                  "Q_dry_N",
+                                  "axial_stiffness_N_per_m"};
     for (const auto& k : sw.keys) {
         std::string c = k;
         for (char& ch : c)
@@ -180,7 +198,9 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
             .add(p.force_dry)
             .add(p.axial_stiffness);
         for (std::size_t k = 0; k < m; ++k) {
-            t.add(p.f_lubricated[k]).add(p.f_dry[k]).add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0);
+            t.add(p.f_lubricated[k])
+                .add(p.f_dry[k])
+                .add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0);
             flub[i * m + k] = p.f_lubricated[k];
             fdry[i * m + k] = p.f_dry[k];
         }
@@ -199,12 +219,15 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
     }
     common::write_text_atomic(dir / "sweep.csv",
                               t.csv(provenance(cfg, "sweep") + "\nfrequencies: lubricated (" +
-                                    to_string(cfg.contact.model) + ") and dry; ratio = lubricated/dry; 0 = mode "
+                                    to_string(cfg.contact.model) +
+                                    ") and dry; ratio = lubricated/dry; 0 = mode "
                                     "not found at that speed; angles and loads are means over the balls"));
-    for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{&speed, &flub, &fdry, &ai, &ao, &ain, &aon, &ad, &qi, &qo, &qin, &qon, &qd, &ka})
+    for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{
+             &speed, &flub, &fdry, &ai, &ao, &ain, &aon, &ad, &qi, &qo, &qin, &qon, &qd, &ka})
         check_finite(*v, "sweep.h5");
     std::string keys;
-    for (std::size_t k = 0; k < m; ++k) keys += (k ? "," : "") + sw.keys[k];
+    for (std::size_t k = 0; k < m; ++k)
+        keys += (k ? "," : "") + sw.keys[k];
     common::TemporaryFile tmp(dir / "sweep.h5");
     {
         common::h5::File h = common::h5::File::create(tmp.path());
@@ -225,7 +248,8 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         h.write("/contact/load_inner_nocf", qin);
         h.write("/contact/load_outer_nocf", qon);
         h.write("/contact/load_dry", qd);
-        h.set_attribute("/contact", "units", "alpha_* [rad], load_* [N]; means over the balls; nocf = no centrifugal force");
+        h.set_attribute("/contact", "units",
+                        "alpha_* [rad], load_* [N]; means over the balls; nocf = no centrifugal force");
         h.write("/axial_stiffness", ka);
         h.set_attribute("/axial_stiffness", "unit", "N/m");
     }

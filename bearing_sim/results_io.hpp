@@ -24,6 +24,7 @@ void write_modes(const std::filesystem::path& dir, const BearingConfig& cfg, con
 void write_sweep(const std::filesystem::path& dir, const BearingConfig& cfg, const SweepResult& sweep);
 
 /// effective_config.toml.
-void write_effective_config(const std::filesystem::path& dir, const BearingConfig& cfg, const std::string& command);
+void write_effective_config(const std::filesystem::path& dir, const BearingConfig& cfg,
+                            const std::string& command);
 
 } // namespace bearing

@@ -8,7 +8,9 @@
 
 namespace bearing {
 
-double dry_approach(const common::HertzGeometry& g, double Q, double) { return common::hertz_approach_from_load(g, Q); }
+double dry_approach(const common::HertzGeometry& g, double Q, double) {
+    return common::hertz_approach_from_load(g, Q);
+}
 
 common::HertzGeometry contact_hertz_geometry(const BearingGeometry& geom, const Materials& mat, bool inner,
                                              double alpha) {

@@ -3,7 +3,6 @@
 #include "common/error.hpp"
 
 #include <Eigen/Dense>
-
 #include <cmath>
 
 namespace bearing {
@@ -16,8 +15,8 @@ struct NewtonOutcome {
     double residual = 0.0;
 };
 
-NewtonOutcome newton(const BearingModel& model, Eigen::VectorXd& x, const Eigen::VectorXd& f_ext, double tol_f,
-                     const StaticOptions& o) {
+NewtonOutcome newton(const BearingModel& model, Eigen::VectorXd& x, const Eigen::VectorXd& f_ext,
+                     double tol_f, const StaticOptions& o) {
     const int n = model.size();
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
     Eigen::VectorXd f(n), fn(n);
@@ -89,7 +88,8 @@ StaticResult solve_static(BearingModel& model, const Eigen::VectorXd* start, con
             res.residual = nw.residual;
             if (!nw.converged) {
                 res.message = "Newton did not converge (residual " + common::format_value(nw.residual) +
-                              " N after " + std::to_string(res.iterations) + " iterations, also with load continuation)";
+                              " N after " + std::to_string(res.iterations) +
+                              " iterations, also with load continuation)";
                 break;
             }
             x = trial;
@@ -105,9 +105,11 @@ StaticResult solve_static(BearingModel& model, const Eigen::VectorXd* start, con
             model.evaluate(x, Eigen::VectorXd::Zero(model.size()), {&f, nullptr, nullptr, nullptr});
             res.residual = (f - model.external_force()).lpNorm<Eigen::Infinity>();
             res.converged = res.residual <= 1e3 * tol_f;
-            if (!res.converged) res.message = "residual " + common::format_value(res.residual) + " N after refresh";
+            if (!res.converged)
+                res.message = "residual " + common::format_value(res.residual) + " N after refresh";
         } else if (res.message.empty()) {
-            res.message = "contact points did not settle in " + std::to_string(o.max_reference_updates) + " passes";
+            res.message =
+                "contact points did not settle in " + std::to_string(o.max_reference_updates) + " passes";
         }
     } catch (const common::Error& e) {
         res.converged = false;

@@ -2,12 +2,11 @@
 
 #include "common/error.hpp"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <toml++/toml.h>
 
 namespace common {
 
@@ -15,18 +14,24 @@ namespace {
 
 const char* type_name(KeyType t) {
     switch (t) {
-    case KeyType::real: return "a number";
-    case KeyType::integer: return "an integer";
-    case KeyType::boolean: return "a boolean";
-    case KeyType::string: return "a string";
-    case KeyType::real_list: return "a list of numbers";
+    case KeyType::real:
+        return "a number";
+    case KeyType::integer:
+        return "an integer";
+    case KeyType::boolean:
+        return "a boolean";
+    case KeyType::string:
+        return "a string";
+    case KeyType::real_list:
+        return "a list of numbers";
     }
     return "?";
 }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        prev[j] = j;
     for (std::size_t i = 1; i <= a.size(); ++i) {
         cur[0] = i;
         for (std::size_t j = 1; j <= b.size(); ++j)
@@ -82,13 +87,20 @@ ConfigValue convert(const KeySpec& k, const toml::node& node, const std::string&
     };
     auto node_kind = [](const toml::node& n) -> std::string {
         switch (n.type()) {
-        case toml::node_type::string: return "a string";
-        case toml::node_type::integer: return "an integer";
-        case toml::node_type::floating_point: return "a number";
-        case toml::node_type::boolean: return "a boolean";
-        case toml::node_type::array: return "an array";
-        case toml::node_type::table: return "a table";
-        default: return "a date/time";
+        case toml::node_type::string:
+            return "a string";
+        case toml::node_type::integer:
+            return "an integer";
+        case toml::node_type::floating_point:
+            return "a number";
+        case toml::node_type::boolean:
+            return "a boolean";
+        case toml::node_type::array:
+            return "an array";
+        case toml::node_type::table:
+            return "a table";
+        default:
+            return "a date/time";
         }
     };
     ConfigValue out;
@@ -147,7 +159,8 @@ void validate_value(const KeySpec& k, const ConfigValue& v, const std::string& w
     if (const std::string* s = std::get_if<std::string>(&v)) {
         if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), *s) == k.choices.end()) {
             err = "is not one of:";
-            for (const auto& c : k.choices) err += " " + c;
+            for (const auto& c : k.choices)
+                err += " " + c;
         }
     }
     if (!err.empty()) {
@@ -180,7 +193,8 @@ std::string to_toml_value(const ConfigValue& v) {
                 os << '"';
             } else {
                 os << '[';
-                for (std::size_t i = 0; i < x.size(); ++i) os << (i ? ", " : "") << format_value(x[i]);
+                for (std::size_t i = 0; i < x.size(); ++i)
+                    os << (i ? ", " : "") << format_value(x[i]);
                 os << ']';
             }
         },
@@ -202,8 +216,8 @@ KeySpec& ConfigSchema::real(const std::string& key, std::optional<double> def, c
     return add(std::move(k));
 }
 
-KeySpec& ConfigSchema::integer(const std::string& key, std::optional<std::int64_t> def, const std::string& doc,
-                               double min, double max) {
+KeySpec& ConfigSchema::integer(const std::string& key, std::optional<std::int64_t> def,
+                               const std::string& doc, double min, double max) {
     KeySpec k{key, KeyType::integer, std::nullopt, "", doc, min, max, false, {}};
     if (def) k.default_value = *def;
     return add(std::move(k));
@@ -247,7 +261,8 @@ const KeySpec* ConfigSchema::find(const std::string& key) const {
 std::string ConfigSchema::describe() const {
     std::ostringstream os;
     for (const auto& k : keys_) {
-        os << "  " << k.key << " (" << std::string(type_name(k.type)).substr(std::string(type_name(k.type)).find(' ') + 1);
+        os << "  " << k.key << " ("
+           << std::string(type_name(k.type)).substr(std::string(type_name(k.type)).find(' ') + 1);
         if (!k.unit.empty()) os << ", " << k.unit;
         os << ") ";
         if (k.default_value)
@@ -258,7 +273,8 @@ std::string ConfigSchema::describe() const {
         if (!r.empty()) os << ", " << r;
         if (!k.choices.empty()) {
             os << ", one of:";
-            for (const auto& c : k.choices) os << ' ' << c;
+            for (const auto& c : k.choices)
+                os << ' ' << c;
         }
         os << "\n      " << k.doc << '\n';
     }
@@ -273,11 +289,15 @@ const Config::Entry& Config::entry(const std::string& key, KeyType type) const {
     return it->second;
 }
 
-double Config::real(const std::string& key) const { return std::get<double>(entry(key, KeyType::real).value); }
+double Config::real(const std::string& key) const {
+    return std::get<double>(entry(key, KeyType::real).value);
+}
 std::int64_t Config::integer(const std::string& key) const {
     return std::get<std::int64_t>(entry(key, KeyType::integer).value);
 }
-bool Config::boolean(const std::string& key) const { return std::get<bool>(entry(key, KeyType::boolean).value); }
+bool Config::boolean(const std::string& key) const {
+    return std::get<bool>(entry(key, KeyType::boolean).value);
+}
 const std::string& Config::string(const std::string& key) const {
     return std::get<std::string>(entry(key, KeyType::string).value);
 }
@@ -309,13 +329,15 @@ void Config::set(const std::string& key, ConfigValue value, std::string where) {
         value = static_cast<double>(std::get<std::int64_t>(value));
     if (spec->type == KeyType::real_list && std::holds_alternative<double>(value))
         value = std::vector<double>{std::get<double>(value)};
-    const bool type_ok = (spec->type == KeyType::real && std::holds_alternative<double>(value)) ||
-                         (spec->type == KeyType::integer && std::holds_alternative<std::int64_t>(value)) ||
-                         (spec->type == KeyType::boolean && std::holds_alternative<bool>(value)) ||
-                         (spec->type == KeyType::string && std::holds_alternative<std::string>(value)) ||
-                         (spec->type == KeyType::real_list && std::holds_alternative<std::vector<double>>(value));
+    const bool type_ok =
+        (spec->type == KeyType::real && std::holds_alternative<double>(value)) ||
+        (spec->type == KeyType::integer && std::holds_alternative<std::int64_t>(value)) ||
+        (spec->type == KeyType::boolean && std::holds_alternative<bool>(value)) ||
+        (spec->type == KeyType::string && std::holds_alternative<std::string>(value)) ||
+        (spec->type == KeyType::real_list && std::holds_alternative<std::vector<double>>(value));
     if (!type_ok)
-        throw Error(where + ": " + key + ": expected " + type_name(spec->type) + ", got " + to_toml_value(value));
+        throw Error(where + ": " + key + ": expected " + type_name(spec->type) + ", got " +
+                    to_toml_value(value));
     validate_value(*spec, value, where);
     values_[key] = Entry{std::move(value), std::move(where), true};
 }
@@ -366,8 +388,8 @@ void walk(const toml::table& table, const std::string& prefix, const ConfigSchem
 
 } // namespace
 
-Config parse_config_string(const ConfigSchema& schema, const std::string& text, const std::string& source_name,
-                           const std::vector<std::string>& overrides) {
+Config parse_config_string(const ConfigSchema& schema, const std::string& text,
+                           const std::string& source_name, const std::vector<std::string>& overrides) {
     Config cfg;
     cfg.schema_ = &schema;
     cfg.source_ = source_name;
@@ -375,13 +397,13 @@ Config parse_config_string(const ConfigSchema& schema, const std::string& text, 
     try {
         table = toml::parse(std::string_view(text), std::string_view(source_name));
     } catch (const toml::parse_error& e) {
-        throw Error(position(source_name, e.source()) + ": TOML syntax error: " + std::string(e.description()));
+        throw Error(position(source_name, e.source()) +
+                    ": TOML syntax error: " + std::string(e.description()));
     }
     walk(table, "", schema, cfg, source_name);
     for (const auto& ov : overrides) {
         const auto eq = ov.find('=');
-        if (eq == std::string::npos || eq == 0)
-            throw Error("--set " + ov + ": expected key=value");
+        if (eq == std::string::npos || eq == 0) throw Error("--set " + ov + ": expected key=value");
         const std::string key = ov.substr(0, eq);
         const std::string value = ov.substr(eq + 1);
         const KeySpec* spec = schema.find(key);

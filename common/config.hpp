@@ -24,16 +24,16 @@ using ConfigValue = std::variant<double, std::int64_t, bool, std::string, std::v
 
 /// One documented key of a schema.
 struct KeySpec {
-    std::string key;                       ///< dotted path, e.g. "geometry.ball_diameter"
+    std::string key; ///< dotted path, e.g. "geometry.ball_diameter"
     KeyType type = KeyType::real;
     std::optional<ConfigValue> default_value; ///< empty: the key is required
-    std::string unit;                      ///< unit of a number, e.g. "m", "rpm" (empty: dimensionless)
-    std::string doc;                       ///< one-line description
+    std::string unit;                         ///< unit of a number, e.g. "m", "rpm" (empty: dimensionless)
+    std::string doc;                          ///< one-line description
     double min = -std::numeric_limits<double>::infinity(); ///< lower bound of numbers / list entries
     double max = std::numeric_limits<double>::infinity();  ///< upper bound of numbers / list entries
-    bool min_exclusive = false;            ///< true: value > min; false: value >= min
-    std::vector<std::string> choices;      ///< allowed values of a string (empty: any)
-    bool allow_empty = false;              ///< a list may be empty (e.g. "not given")
+    bool min_exclusive = false;                            ///< true: value > min; false: value >= min
+    std::vector<std::string> choices;                      ///< allowed values of a string (empty: any)
+    bool allow_empty = false;                              ///< a list may be empty (e.g. "not given")
 };
 
 /// The list of keys of one configuration format.
@@ -42,8 +42,8 @@ public:
     /// Adds a key (keys must be unique); returns it for further settings.
     KeySpec& add(KeySpec spec);
     /// Shorthands.
-    KeySpec& real(const std::string& key, std::optional<double> def, const std::string& unit, const std::string& doc,
-                  double min = -std::numeric_limits<double>::infinity(),
+    KeySpec& real(const std::string& key, std::optional<double> def, const std::string& unit,
+                  const std::string& doc, double min = -std::numeric_limits<double>::infinity(),
                   double max = std::numeric_limits<double>::infinity(), bool min_exclusive = false);
     KeySpec& integer(const std::string& key, std::optional<std::int64_t> def, const std::string& doc,
                      double min = -std::numeric_limits<double>::infinity(),
@@ -51,8 +51,9 @@ public:
     KeySpec& boolean(const std::string& key, std::optional<bool> def, const std::string& doc);
     KeySpec& string(const std::string& key, std::optional<std::string> def, const std::string& doc,
                     std::vector<std::string> choices = {});
-    KeySpec& real_list(const std::string& key, std::optional<std::vector<double>> def, const std::string& unit,
-                       const std::string& doc, double min = -std::numeric_limits<double>::infinity(),
+    KeySpec& real_list(const std::string& key, std::optional<std::vector<double>> def,
+                       const std::string& unit, const std::string& doc,
+                       double min = -std::numeric_limits<double>::infinity(),
                        double max = std::numeric_limits<double>::infinity(), bool min_exclusive = false,
                        bool allow_empty = false);
 
@@ -105,8 +106,8 @@ private:
 
 /// Parses TOML text against the schema, then applies "key=value" overrides (the value is a TOML value;
 /// strings may be given without quotes). Throws common::Error naming key and position on any problem.
-Config parse_config_string(const ConfigSchema& schema, const std::string& text, const std::string& source_name,
-                           const std::vector<std::string>& overrides = {});
+Config parse_config_string(const ConfigSchema& schema, const std::string& text,
+                           const std::string& source_name, const std::vector<std::string>& overrides = {});
 
 /// Reads and parses a TOML file (see parse_config_string). The schema must outlive the Config.
 Config parse_config_file(const ConfigSchema& schema, const std::filesystem::path& path,

@@ -2,8 +2,8 @@
 /// Contact laws of a ball-raceway contact behind one interface (used by the bearing model):
 /// (approach delta [m], approach rate [m/s], sum velocity u_s [m/s]) -> force, stiffness, damping.
 
-#include "common/hertz.hpp"
 #include "common/ehl_fits.hpp"
+#include "common/hertz.hpp"
 #include "common/lubricant.hpp"
 
 #include <memory>
@@ -14,10 +14,10 @@ namespace common {
 /// Flags describing how a response was obtained (bitwise or).
 enum ContactFlag : unsigned {
     contact_flag_none = 0,
-    contact_flag_M_below_fit = 1u << 0,      ///< M < M_min of the fits: fitted power law continued
-    contact_flag_M_above_fit = 1u << 1,      ///< M > M_max of the fits: power-law tail towards Hertz
+    contact_flag_M_below_fit = 1u << 0,         ///< M < M_min of the fits: fitted power law continued
+    contact_flag_M_above_fit = 1u << 1,         ///< M > M_max of the fits: power-law tail towards Hertz
     contact_flag_damping_noncircular = 1u << 2, ///< damping fit (kappa = 1 only) applied at kappa < 1
-    contact_flag_dry_no_speed = 1u << 3,     ///< u_s = 0: the EHL law reduces to dry Hertz
+    contact_flag_dry_no_speed = 1u << 3,        ///< u_s = 0: the EHL law reduces to dry Hertz
 };
 
 /// Response of a contact at one state.
@@ -91,7 +91,7 @@ private:
 /// Dimensionless EHL spring of eq 10: the force ratio I = f/f0 with Delta = Delta_inf(I M, L) I^(2/3),
 /// from the fits, and dI/dDelta.
 struct DimensionlessSpring {
-    double I;      ///< contact force over the reference load [-]
+    double I;         ///< contact force over the reference load [-]
     double dI_dDelta; ///< stiffness in Hertzian units [-]
 };
 DimensionlessSpring ehl_fit_dimensionless_force(double Delta, double M, double L, double kappa,

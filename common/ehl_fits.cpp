@@ -8,7 +8,9 @@ namespace common {
 
 namespace {
 
-void check_L(double L) { require_range("L", L, fit_domain.L_min, fit_domain.L_max); }
+void check_L(double L) {
+    require_range("L", L, fit_domain.L_min, fit_domain.L_max);
+}
 
 bool check_M(double M, MRange policy) {
     require_positive("M", M);
@@ -18,7 +20,9 @@ bool check_M(double M, MRange policy) {
 }
 
 /// Real-valued odd root: sign(x) |x|^(1/n).
-double odd_root(double x, double n) { return std::copysign(std::pow(std::fabs(x), 1.0 / n), x); }
+double odd_root(double x, double n) {
+    return std::copysign(std::pow(std::fabs(x), 1.0 / n), x);
+}
 
 } // namespace
 
@@ -39,7 +43,8 @@ PowerLaw delta_inf_fit_kappa_022(double L) {
 PowerLaw delta_inf_fit_kappa_005(double L) {
     check_L(L);
     const double p = 47.6 - 3.35 * L + 0.20 * L * L - 0.0036 * L * L * L;
-    const double q = -odd_root(std::pow(0.752 - 0.04 * L + 0.0005 * L * L, 3) + std::pow(0.8 - 0.002 * L, 3), 3.0);
+    const double q =
+        -odd_root(std::pow(0.752 - 0.04 * L + 0.0005 * L * L, 3) + std::pow(0.8 - 0.002 * L, 3), 3.0);
     return {p, q};
 }
 
@@ -47,7 +52,8 @@ DeltaInf delta_inf_fit(double M, double L, double kappa, MRange policy) {
     const bool inside = check_M(M, policy);
     check_L(L);
     // kappa computed from geometry may miss the bound by rounding: accept 1e-9 relative and clamp.
-    if (kappa < fit_domain.kappa_min && kappa >= fit_domain.kappa_min * (1.0 - 1e-9)) kappa = fit_domain.kappa_min;
+    if (kappa < fit_domain.kappa_min && kappa >= fit_domain.kappa_min * (1.0 - 1e-9))
+        kappa = fit_domain.kappa_min;
     require_range("kappa", kappa, fit_domain.kappa_min, fit_domain.kappa_max);
     const double lnM = std::log(M);
     auto eval = [&](PowerLaw pl) {

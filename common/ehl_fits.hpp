@@ -40,9 +40,9 @@ PowerLaw delta_inf_fit_kappa_005(double L);
 
 /// Delta_inf and its derivative d Delta_inf / d ln M.
 struct DeltaInf {
-    double value;    ///< Delta_inf [-]
-    double dlnM;     ///< d Delta_inf / d ln M [-]
-    bool in_domain;  ///< false when M was outside [M_min, M_max] and the power law was continued
+    double value;   ///< Delta_inf [-]
+    double dlnM;    ///< d Delta_inf / d ln M [-]
+    bool in_domain; ///< false when M was outside [M_min, M_max] and the power law was continued
 };
 
 /// Delta_inf(M, L, kappa) from the fits with ln(kappa) interpolation between 1, 0.22 and 0.05.
@@ -50,9 +50,9 @@ DeltaInf delta_inf_fit(double M, double L, double kappa, MRange policy = MRange:
 
 /// C(M, L) = r M^s with r = 0.98 - L/60, s = -0.83 - L/125 (eq 11; kappa = 1, Omega = 5.13).
 struct DampingFit {
-    double value;    ///< C [-]
-    double dlnM;     ///< dC/d ln M [-]
-    bool in_domain;  ///< false when M was outside [M_min, M_max] and the power law was continued
+    double value;   ///< C [-]
+    double dlnM;    ///< dC/d ln M [-]
+    bool in_domain; ///< false when M was outside [M_min, M_max] and the power law was continued
 };
 DampingFit damping_fit(double M, double L, MRange policy = MRange::strict);
 

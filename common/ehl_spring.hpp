@@ -17,10 +17,10 @@ struct DeltaInfSample {
 
 /// Result of inverting the spring at one approach.
 struct SpringSolution {
-    double force;      ///< load f with delta(f) = target [N] (or [-] in the dimensionless form)
-    double stiffness;  ///< df/d delta [N/m] (or [-])
-    double M;          ///< load parameter at the solution [-]
-    int iterations;    ///< Newton iterations used
+    double force;     ///< load f with delta(f) = target [N] (or [-] in the dimensionless form)
+    double stiffness; ///< df/d delta [N/m] (or [-])
+    double M;         ///< load parameter at the solution [-]
+    int iterations;   ///< Newton iterations used
 };
 
 /// Solves delta(f) = Delta_inf(m_coef f) (f/k_hertz)^(2/3) = target for f > 0 by Newton in ln f,

@@ -12,12 +12,18 @@ namespace t = common::table;
 
 const char* table::to_string(CaseStatus s) {
     switch (s) {
-    case CaseStatus::not_computed: return "not_computed";
-    case CaseStatus::converged: return "converged";
-    case CaseStatus::max_cycles: return "max_cycles";
-    case CaseStatus::diverged: return "diverged";
-    case CaseStatus::invalid_input: return "invalid_input";
-    case CaseStatus::flagged: return "flagged";
+    case CaseStatus::not_computed:
+        return "not_computed";
+    case CaseStatus::converged:
+        return "converged";
+    case CaseStatus::max_cycles:
+        return "max_cycles";
+    case CaseStatus::diverged:
+        return "diverged";
+    case CaseStatus::invalid_input:
+        return "invalid_input";
+    case CaseStatus::flagged:
+        return "flagged";
     }
     return "unknown";
 }
@@ -43,11 +49,13 @@ std::size_t EhlTable::converged_count() const {
 
 namespace {
 
-void check_axis(const std::filesystem::path& p, const char* name, const std::vector<double>& a, bool allow_zero) {
+void check_axis(const std::filesystem::path& p, const char* name, const std::vector<double>& a,
+                bool allow_zero) {
     if (a.empty()) throw Error("table " + p.string() + ": axis " + name + " is empty");
     for (std::size_t i = 0; i < a.size(); ++i) {
         if (!std::isfinite(a[i]) || (allow_zero ? a[i] < 0 : a[i] <= 0))
-            throw Error("table " + p.string() + ": axis " + name + " has invalid value " + format_value(a[i]));
+            throw Error("table " + p.string() + ": axis " + name + " has invalid value " +
+                        format_value(a[i]));
         if (i > 0 && !(a[i] > a[i - 1]))
             throw Error("table " + p.string() + ": axis " + name + " is not strictly increasing at index " +
                         std::to_string(i));
@@ -64,9 +72,10 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
                     "' missing or different)");
     const std::int64_t version = f.attribute_int("/", t::attr_schema_version);
     if (version != t::schema_version)
-        throw Error(where + ": schema_version = " + std::to_string(version) + " is not supported (this program reads " +
-                    std::to_string(t::schema_version) + ")");
-    EhlTable tab(f.read_double(t::axis_M).data, f.read_double(t::axis_L).data, f.read_double(t::axis_kappa).data);
+        throw Error(where + ": schema_version = " + std::to_string(version) +
+                    " is not supported (this program reads " + std::to_string(t::schema_version) + ")");
+    EhlTable tab(f.read_double(t::axis_M).data, f.read_double(t::axis_L).data,
+                 f.read_double(t::axis_kappa).data);
     check_axis(path, "M", tab.M_, false);
     check_axis(path, "L", tab.L_, true);
     check_axis(path, "kappa", tab.kappa_, false);
@@ -75,7 +84,8 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
     const std::vector<std::size_t> dims{tab.kappa_.size(), tab.L_.size(), tab.M_.size()};
     auto read_d = [&](const char* name) {
         auto a = f.read_double(name);
-        if (a.dims != dims) throw Error(where + ": dataset " + name + " has dimensions that do not match the axes");
+        if (a.dims != dims)
+            throw Error(where + ": dataset " + name + " has dimensions that do not match the axes");
         return a.data;
     };
     tab.delta_inf = read_d(t::delta_inf);
@@ -86,7 +96,8 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
     tab.wall_s = read_d(t::wall_s);
     {
         auto s = f.read_int32(t::status);
-        if (s.dims != dims) throw Error(where + ": dataset " + std::string(t::status) + " has wrong dimensions");
+        if (s.dims != dims)
+            throw Error(where + ": dataset " + std::string(t::status) + " has wrong dimensions");
         tab.status = s.data;
     }
     for (std::size_t i = 0; i < tab.size(); ++i) {
@@ -95,7 +106,9 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
             throw Error(where + ": converged case " + std::to_string(i) + " has non-finite values");
     }
     TableMeta& m = tab.meta;
-    auto str = [&](const char* a) { return f.has_attribute("/", a) ? f.attribute_string("/", a) : std::string(); };
+    auto str = [&](const char* a) {
+        return f.has_attribute("/", a) ? f.attribute_string("/", a) : std::string();
+    };
     m.program_version = str(t::attr_program_version);
     m.git_commit = str(t::attr_git_commit);
     m.created = str(t::attr_created);
@@ -114,7 +127,8 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
         d.numerical_error = read_d(t::damping_numerical);
         d.fit_rms = read_d(t::damping_fit_rms);
         auto s = f.read_int32(t::damping_status);
-        if (s.dims != dims) throw Error(where + ": dataset " + std::string(t::damping_status) + " has wrong dimensions");
+        if (s.dims != dims)
+            throw Error(where + ": dataset " + std::string(t::damping_status) + " has wrong dimensions");
         d.status = s.data;
         d.omega = f.attribute_double(t::damping_group, t::attr_omega);
         tab.damping = std::move(d);
@@ -161,8 +175,10 @@ void EhlTable::write(const std::filesystem::path& path) const {
             f.set_attribute(name, t::attr_unit, unit);
             f.set_attribute(name, t::attr_meaning, meaning);
         };
-        f.set_attribute(t::axis_M, t::attr_meaning, "Moes load parameter M = f/(E' Rx^2) (E' Rx/(eta0 u_s))^(3/4)");
-        f.set_attribute(t::axis_L, t::attr_meaning, "Moes lubricant parameter L = alpha E' (eta0 u_s/(E' Rx))^(1/4)");
+        f.set_attribute(t::axis_M, t::attr_meaning,
+                        "Moes load parameter M = f/(E' Rx^2) (E' Rx/(eta0 u_s))^(3/4)");
+        f.set_attribute(t::axis_L, t::attr_meaning,
+                        "Moes lubricant parameter L = alpha E' (eta0 u_s/(E' Rx))^(1/4)");
         f.set_attribute(t::axis_kappa, t::attr_meaning, "ellipticity kappa = a/b");
         const char* layout = "dims (kappa, L, M), M fastest; valid where status == 0";
         ds(t::delta_inf, delta_inf, "-", "dimensionless approach Delta_inf = delta/c at equilibrium");
@@ -178,7 +194,8 @@ void EhlTable::write(const std::filesystem::path& path) const {
         if (damping) {
             const TableDamping& d = *damping;
             ds(t::damping_C, d.C, "-", "dimensionless damping C = c a u_s K/(4 f R E) (eq 9)");
-            ds(t::damping_numerical, d.numerical_error, "-", "estimated numerical (discretisation) part of C");
+            ds(t::damping_numerical, d.numerical_error, "-",
+               "estimated numerical (discretisation) part of C");
             ds(t::damping_fit_rms, d.fit_rms, "-", "rms misfit of the spring-damper fit (eq 8)");
             f.write(t::damping_status, std::span<const std::int32_t>(d.status), dims);
             f.set_attribute(t::damping_group, t::attr_omega, d.omega);

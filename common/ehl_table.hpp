@@ -17,16 +17,16 @@ namespace common {
 struct TableMeta {
     std::string program_version;
     std::string git_commit;
-    std::string created;       ///< ISO 8601 UTC
-    std::int64_t grid = 0;     ///< finest grid points per side
+    std::string created;   ///< ISO 8601 UTC
+    std::int64_t grid = 0; ///< finest grid points per side
     std::string domain_rule;
-    std::string viscosity;     ///< roelands | barus
-    std::string density;       ///< dowson-higginson | incompressible
-    double z = 0.0;            ///< Roelands z [-]
-    double p0 = 0.0;           ///< Roelands p0 [Pa]
-    double alpha_ref = 0.0;    ///< closure [1/Pa]
-    std::string sweep_config;  ///< full sweep config text
-    std::string failures;      ///< one line per case that did not converge: M, L, kappa, status, reason
+    std::string viscosity;    ///< roelands | barus
+    std::string density;      ///< dowson-higginson | incompressible
+    double z = 0.0;           ///< Roelands z [-]
+    double p0 = 0.0;          ///< Roelands p0 [Pa]
+    double alpha_ref = 0.0;   ///< closure [1/Pa]
+    std::string sweep_config; ///< full sweep config text
+    std::string failures;     ///< one line per case that did not converge: M, L, kappa, status, reason
 };
 
 /// Optional damping section.

@@ -12,10 +12,11 @@ double nijenbanning_central_film(double M, double L, double D) {
     require_range("D", D, 1e-6, 1.0);
     const double c1 = 1.0 + 0.006 * std::log(D) + 0.63 * std::pow(D, 4.0 / 7.0);
     const double H_RI = 145.0 * std::pow(1.0 + 0.796 * std::pow(D, 14.0 / 15.0), -15.0 / 7.0) / D / (M * M);
-    const double H_EI = 3.18 * std::pow(c1, -14.0 / 25.0) * std::pow(D, -1.0 / 15.0) * std::pow(M, -2.0 / 15.0);
+    const double H_EI =
+        3.18 * std::pow(c1, -14.0 / 25.0) * std::pow(D, -1.0 / 15.0) * std::pow(M, -2.0 / 15.0);
     const double H_RP = 1.29 * std::pow(1.0 + 0.691 * D, -2.0 / 3.0) * std::pow(L, 2.0 / 3.0);
-    const double H_EP = 1.48 * std::pow(c1, -7.0 / 20.0) * std::pow(D, -1.0 / 24.0) * std::pow(M, -1.0 / 12.0) *
-                        std::pow(L, 0.75);
+    const double H_EP = 1.48 * std::pow(c1, -7.0 / 20.0) * std::pow(D, -1.0 / 24.0) *
+                        std::pow(M, -1.0 / 12.0) * std::pow(L, 0.75);
     const double H00 = 1.8 / D;
     const double s = 1.5 * (1.0 + std::exp(-1.2 * H_EI / H_RI));
     const double inner =
@@ -39,8 +40,8 @@ HamrockDowsonFilm hamrock_dowson_film(double load, double e_prime, double Rx, do
     const double W = load / (e_prime * Rx * Rx);
     const double hc = Rx * 2.69 * std::pow(U, 0.67) * std::pow(G, 0.53) * std::pow(W, -0.067) *
                       (1.0 - 0.61 * std::exp(-0.73 * k));
-    const double hmin = Rx * 3.63 * std::pow(U, 0.68) * std::pow(G, 0.49) * std::pow(W, -0.073) *
-                        (1.0 - std::exp(-0.68 * k));
+    const double hmin =
+        Rx * 3.63 * std::pow(U, 0.68) * std::pow(G, 0.49) * std::pow(W, -0.073) * (1.0 - std::exp(-0.68 * k));
     return {hc, hmin};
 }
 

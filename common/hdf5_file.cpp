@@ -3,7 +3,6 @@
 #include "common/error.hpp"
 
 #include <hdf5.h>
-
 #include <type_traits>
 
 namespace common::h5 {
@@ -24,14 +23,30 @@ void quiet_hdf5() {
 void close_id(hid_t id) {
     if (id < 0) return;
     switch (H5Iget_type(id)) {
-    case H5I_FILE: H5Fclose(id); break;
-    case H5I_GROUP: H5Gclose(id); break;
-    case H5I_DATASET: H5Dclose(id); break;
-    case H5I_DATASPACE: H5Sclose(id); break;
-    case H5I_DATATYPE: H5Tclose(id); break;
-    case H5I_ATTR: H5Aclose(id); break;
-    case H5I_GENPROP_LST: H5Pclose(id); break;
-    default: H5Idec_ref(id); break;
+    case H5I_FILE:
+        H5Fclose(id);
+        break;
+    case H5I_GROUP:
+        H5Gclose(id);
+        break;
+    case H5I_DATASET:
+        H5Dclose(id);
+        break;
+    case H5I_DATASPACE:
+        H5Sclose(id);
+        break;
+    case H5I_DATATYPE:
+        H5Tclose(id);
+        break;
+    case H5I_ATTR:
+        H5Aclose(id);
+        break;
+    case H5I_GENPROP_LST:
+        H5Pclose(id);
+        break;
+    default:
+        H5Idec_ref(id);
+        break;
     }
 }
 
@@ -68,7 +83,9 @@ Handle& Handle::operator=(Handle&& o) noexcept {
     return *this;
 }
 
-Handle::~Handle() { close_id(id_); }
+Handle::~Handle() {
+    close_id(id_);
+}
 
 void File::fail(const std::string& object, const std::string& what) const {
     throw Error("HDF5 file " + path_.string() + ": " + what + (object.empty() ? "" : " (" + object + ")"));
@@ -77,7 +94,9 @@ void File::fail(const std::string& object, const std::string& what) const {
 File File::create(const std::filesystem::path& path) {
     quiet_hdf5();
     const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id < 0) throw Error("HDF5 file " + path.string() + ": cannot create (check the directory exists and is writable)");
+    if (id < 0)
+        throw Error("HDF5 file " + path.string() +
+                    ": cannot create (check the directory exists and is writable)");
     return File(Handle(id), path);
 }
 
@@ -86,7 +105,8 @@ File File::open(const std::filesystem::path& path, Mode mode) {
     if (!std::filesystem::exists(path)) throw Error("HDF5 file " + path.string() + ": does not exist");
     if (H5Fis_hdf5(path.c_str()) <= 0)
         throw Error("HDF5 file " + path.string() + ": not an HDF5 file (or truncated/corrupt)");
-    const hid_t id = H5Fopen(path.c_str(), mode == Mode::read_only ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t id =
+        H5Fopen(path.c_str(), mode == Mode::read_only ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
     if (id < 0) throw Error("HDF5 file " + path.string() + ": cannot open (corrupt or locked)");
     return File(Handle(id), path);
 }
@@ -141,13 +161,15 @@ void File::write_raw(const std::string& path, std::int64_t mem_type, const void*
     }
     Handle space(H5Screate_simple(static_cast<int>(hd.size()), hd.data(), nullptr));
     if (!space.valid()) fail(path, "cannot create dataspace");
-    Handle ds(H5Dcreate2(h_.get(), path.c_str(), mem_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    Handle ds(
+        H5Dcreate2(h_.get(), path.c_str(), mem_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
     if (!ds.valid()) fail(path, "cannot create dataset");
     if (count > 0 && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
         fail(path, "cannot write dataset");
 }
 
-void File::write(const std::string& path, std::span<const double> data, const std::vector<std::size_t>& dims) {
+void File::write(const std::string& path, std::span<const double> data,
+                 const std::vector<std::size_t>& dims) {
     write_raw(path, H5T_NATIVE_DOUBLE, data.data(), data.size(), dims);
 }
 void File::write(const std::string& path, std::span<const std::int32_t> data,
@@ -167,7 +189,8 @@ std::vector<std::size_t> File::dims(const std::string& path) const {
     const int rank = H5Sget_simple_extent_ndims(space.get());
     if (rank < 0) fail(path, "cannot read rank");
     std::vector<hsize_t> hd(static_cast<std::size_t>(rank));
-    if (rank > 0 && H5Sget_simple_extent_dims(space.get(), hd.data(), nullptr) < 0) fail(path, "cannot read dims");
+    if (rank > 0 && H5Sget_simple_extent_dims(space.get(), hd.data(), nullptr) < 0)
+        fail(path, "cannot read dims");
     return {hd.begin(), hd.end()};
 }
 
@@ -188,7 +211,8 @@ Array<T> File::read_array(const std::string& path, std::int64_t mem_type, std::i
     Array<T> a;
     a.dims = dims(path);
     std::size_t n = 1;
-    for (auto d : a.dims) n *= d;
+    for (auto d : a.dims)
+        n *= d;
     a.data.resize(n);
     read_raw(path, mem_type, class_id, a.data.data(), n);
     return a;
@@ -219,7 +243,8 @@ void File::set_attribute(const std::string& path, const std::string& name, std::
     replace_attribute(o.get(), name);
     Handle space(H5Screate(H5S_SCALAR));
     Handle a(H5Acreate2(o.get(), name.c_str(), H5T_NATIVE_INT64, space.get(), H5P_DEFAULT, H5P_DEFAULT));
-    if (!a.valid() || H5Awrite(a.get(), H5T_NATIVE_INT64, &value) < 0) fail(path + "@" + name, "cannot write attribute");
+    if (!a.valid() || H5Awrite(a.get(), H5T_NATIVE_INT64, &value) < 0)
+        fail(path + "@" + name, "cannot write attribute");
 }
 
 void File::set_attribute(const std::string& path, const std::string& name, const std::string& value) {
@@ -276,7 +301,8 @@ std::vector<double> File::attribute_doubles(const std::string& path, const std::
     const hssize_t n = H5Sget_simple_extent_npoints(space.get());
     if (n < 0) fail(path + "@" + name, "cannot read attribute size");
     std::vector<double> v(static_cast<std::size_t>(n));
-    if (n > 0 && H5Aread(a.get(), H5T_NATIVE_DOUBLE, v.data()) < 0) fail(path + "@" + name, "cannot read attribute");
+    if (n > 0 && H5Aread(a.get(), H5T_NATIVE_DOUBLE, v.data()) < 0)
+        fail(path + "@" + name, "cannot read attribute");
     return v;
 }
 

@@ -36,9 +36,8 @@ HertzGeometry hertz_geometry(double Rx, double Ry, double e_prime) {
     g.E = ke.E;
     g.e_prime = e_prime;
     // c^3 = 9 f^2 4 kappa^2 K^3 / (8 E'^2 R pi^2 E)  (eq 7, corrected) => f = k_hertz c^1.5
-    const double c3_per_f2 =
-        9.0 * 4.0 * g.kappa * g.kappa * g.K * g.K * g.K /
-        (8.0 * e_prime * e_prime * g.R * std::numbers::pi * std::numbers::pi * g.E);
+    const double c3_per_f2 = 9.0 * 4.0 * g.kappa * g.kappa * g.K * g.K * g.K /
+                             (8.0 * e_prime * e_prime * g.R * std::numbers::pi * std::numbers::pi * g.E);
     g.k_hertz = 1.0 / std::sqrt(c3_per_f2);
     return g;
 }

@@ -11,15 +11,15 @@ double reduced_modulus(double E1, double nu1, double E2, double nu2);
 
 /// Load-independent part of a Hertzian contact: geometry, ellipticity and the load-deflection constant.
 struct HertzGeometry {
-    double Rx;        ///< reduced radius in the rolling direction [m]
-    double Ry;        ///< reduced radius across the rolling direction [m], Ry >= Rx
-    double R;         ///< R = (1/Rx + 1/Ry)^-1 [m]
-    double D;         ///< radii ratio Rx/Ry [-]
-    double kappa;     ///< ellipticity a/b from the exact Hertz relation [-]
-    double K;         ///< K(1 - kappa^2) [-]
-    double E;         ///< E(1 - kappa^2) [-]
-    double e_prime;   ///< reduced modulus E' [Pa]
-    double k_hertz;   ///< load-deflection constant: f = k_hertz delta^(3/2) [N/m^1.5] (eq 7 with Delta = 1)
+    double Rx;      ///< reduced radius in the rolling direction [m]
+    double Ry;      ///< reduced radius across the rolling direction [m], Ry >= Rx
+    double R;       ///< R = (1/Rx + 1/Ry)^-1 [m]
+    double D;       ///< radii ratio Rx/Ry [-]
+    double kappa;   ///< ellipticity a/b from the exact Hertz relation [-]
+    double K;       ///< K(1 - kappa^2) [-]
+    double E;       ///< E(1 - kappa^2) [-]
+    double e_prime; ///< reduced modulus E' [Pa]
+    double k_hertz; ///< load-deflection constant: f = k_hertz delta^(3/2) [N/m^1.5] (eq 7 with Delta = 1)
 };
 
 /// Builds the geometry of a contact; requires 0 < Rx <= Ry (finite), Rx/Ry >= 1e-12 and E' > 0.

@@ -17,7 +17,9 @@ DensityModel parse_density_model(std::string_view text, std::string_view key) {
                 "\" is not one of: dowson-higginson, incompressible");
 }
 
-std::string to_string(ViscosityModel m) { return m == ViscosityModel::roelands ? "roelands" : "barus"; }
+std::string to_string(ViscosityModel m) {
+    return m == ViscosityModel::roelands ? "roelands" : "barus";
+}
 
 std::string to_string(DensityModel m) {
     return m == DensityModel::dowson_higginson ? "dowson-higginson" : "incompressible";

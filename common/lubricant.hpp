@@ -37,8 +37,8 @@ inline constexpr double dowson_higginson_c = 1.34;
 
 /// Dimensional lubricant description.
 struct Lubricant {
-    double eta0;                ///< viscosity at ambient pressure [Pa s]
-    double alpha;               ///< pressure-viscosity coefficient [1/Pa]
+    double eta0;  ///< viscosity at ambient pressure [Pa s]
+    double alpha; ///< pressure-viscosity coefficient [1/Pa]
     ViscosityModel viscosity = ViscosityModel::roelands;
     DensityModel density = DensityModel::dowson_higginson;
     double z = roelands_z_default;   ///< Roelands index [-]
@@ -96,7 +96,9 @@ inline double ScaledLubricant::ln_eta(double P) const {
     return beta * (std::pow(1.0 + Pp * p_h / p0, z) - 1.0);
 }
 
-inline double ScaledLubricant::eta(double P) const { return std::exp(ln_eta(P)); }
+inline double ScaledLubricant::eta(double P) const {
+    return std::exp(ln_eta(P));
+}
 
 inline double ScaledLubricant::dln_eta_dP(double P) const {
     const double Pp = P > 0.0 ? P : 0.0;

@@ -12,7 +12,8 @@ namespace {
 constexpr double pi = std::numbers::pi;
 }
 
-MoesParameters moes_parameters(double load, double e_prime, double Rx, double eta0, double alpha, double u_s) {
+MoesParameters moes_parameters(double load, double e_prime, double Rx, double eta0, double alpha,
+                               double u_s) {
     require_non_negative("load", load, "N");
     require_positive("E'", e_prime, "Pa");
     require_positive("Rx", Rx, "m");

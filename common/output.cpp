@@ -2,14 +2,13 @@
 
 #include "common/error.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <sstream>
+#include <unistd.h>
 
 namespace common {
 
@@ -119,13 +118,18 @@ std::string Table::csv(const std::string& comment) const {
     if (!comment.empty()) {
         std::istringstream in(comment);
         std::string line;
-        while (std::getline(in, line)) os << "# " << line << '\n';
+        while (std::getline(in, line))
+            os << "# " << line << '\n';
     }
-    for (std::size_t i = 0; i < columns_.size(); ++i) os << (i ? "," : "") << columns_[i];
+    for (std::size_t i = 0; i < columns_.size(); ++i)
+        os << (i ? "," : "") << columns_[i];
     os << '\n';
     for (const auto& r : cells_) {
-        if (r.size() != columns_.size()) throw Error("table row has " + std::to_string(r.size()) + " cells, expected " + std::to_string(columns_.size()));
-        for (std::size_t i = 0; i < r.size(); ++i) os << (i ? "," : "") << (r[i].is_number ? number_text(r[i].number, 10) : r[i].text);
+        if (r.size() != columns_.size())
+            throw Error("table row has " + std::to_string(r.size()) + " cells, expected " +
+                        std::to_string(columns_.size()));
+        for (std::size_t i = 0; i < r.size(); ++i)
+            os << (i ? "," : "") << (r[i].is_number ? number_text(r[i].number, 10) : r[i].text);
         os << '\n';
     }
     return os.str();
@@ -136,12 +140,14 @@ std::string Table::pretty(int digits) const {
     text.push_back(columns_);
     for (const auto& r : cells_) {
         std::vector<std::string> t;
-        for (const auto& c : r) t.push_back(c.is_number ? number_text(c.number, digits) : c.text);
+        for (const auto& c : r)
+            t.push_back(c.is_number ? number_text(c.number, digits) : c.text);
         text.push_back(t);
     }
     std::vector<std::size_t> width(columns_.size(), 0);
     for (const auto& r : text)
-        for (std::size_t i = 0; i < r.size() && i < width.size(); ++i) width[i] = std::max(width[i], r[i].size());
+        for (std::size_t i = 0; i < r.size() && i < width.size(); ++i)
+            width[i] = std::max(width[i], r[i].size());
     std::ostringstream os;
     for (const auto& r : text) {
         for (std::size_t i = 0; i < r.size() && i < width.size(); ++i)

@@ -15,10 +15,11 @@ EhlTableSource::EhlTableSource(const std::filesystem::path& path, TableRangePoli
 
 EhlTableSource::EhlTableSource(EhlTable table, TableRangePolicy policy) : table_(std::move(table)) {
     if (table_.converged_count() == 0) throw Error("EHL table has no converged case");
-    delta_inf_ = TableField(table_, table_.delta_inf, table_.status, TableField::Kind::approach, "delta_inf", policy);
+    delta_inf_ =
+        TableField(table_, table_.delta_inf, table_.status, TableField::Kind::approach, "delta_inf", policy);
     if (table_.damping) {
-        damping_ = TableField(table_, table_.damping->C, table_.damping->status, TableField::Kind::power, "damping C",
-                              policy);
+        damping_ = TableField(table_, table_.damping->C, table_.damping->status, TableField::Kind::power,
+                              "damping C", policy);
         has_damping_ = true;
     }
 }

@@ -31,15 +31,14 @@ private:
     std::string path_;
 };
 
-
 /// Flag: damping taken from eq 11 because the table had no valid value there.
 inline constexpr unsigned contact_flag_damping_fallback = 1u << 4;
 
 class TableContactLaw final : public ContactLaw {
 public:
     enum class Damping { none, table, eq11 };
-    TableContactLaw(const HertzGeometry& g, const Lubricant& lub, std::shared_ptr<const EhlTableSource> source,
-                    Damping damping);
+    TableContactLaw(const HertzGeometry& g, const Lubricant& lub,
+                    std::shared_ptr<const EhlTableSource> source, Damping damping);
     ContactResponse evaluate(double delta, double delta_rate, double u_s) const override;
     std::string name() const override { return "ehl-table"; }
     const HertzGeometry& geometry() const override { return g_; }

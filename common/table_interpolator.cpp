@@ -12,14 +12,17 @@ namespace {
 constexpr std::int32_t ok_status = static_cast<std::int32_t>(table::CaseStatus::converged);
 }
 
-TableField::TableField(const EhlTable& t, const std::vector<double>& values, const std::vector<std::int32_t>& status,
-                       Kind kind, std::string name, TableRangePolicy policy)
+TableField::TableField(const EhlTable& t, const std::vector<double>& values,
+                       const std::vector<std::int32_t>& status, Kind kind, std::string name,
+                       TableRangePolicy policy)
     : kind_(kind), name_(std::move(name)), policy_(policy) {
     if (values.size() != t.size() || status.size() != t.size())
         throw Error("table field " + name_ + ": size does not match the axes");
-    for (double m : t.M()) lnM_.push_back(std::log(m));
+    for (double m : t.M())
+        lnM_.push_back(std::log(m));
     L_ = t.L();
-    for (double k : t.kappa()) lnk_.push_back(std::log(k));
+    for (double k : t.kappa())
+        lnk_.push_back(std::log(k));
     M_min_ = t.M().front();
     M_max_ = t.M().back();
     const std::size_t nM = t.M().size();
@@ -55,7 +58,8 @@ TableField::TableField(const EhlTable& t, const std::vector<double>& values, con
                     continue;
                 }
                 std::size_t b = a;
-                while (b + 1 < nM && ln.valid[b + 1]) ++b;
+                while (b + 1 < nM && ln.valid[b + 1])
+                    ++b;
                 if (b > a)
                     pchip_slopes(std::span<const double>(lnM_).subspan(a, b - a + 1),
                                  std::span<const double>(ln.y).subspan(a, b - a + 1),
@@ -76,9 +80,11 @@ TableField::TableField(const EhlTable& t, const std::vector<double>& values, con
                 return std::isfinite(ta) && std::isfinite(tb);
             };
             ln.first = 0;
-            while (ln.first + 1 < nM && !ln.valid[ln.first]) ++ln.first;
+            while (ln.first + 1 < nM && !ln.valid[ln.first])
+                ++ln.first;
             ln.last = nM - 1;
-            while (ln.last > 0 && !ln.valid[ln.last]) --ln.last;
+            while (ln.last > 0 && !ln.valid[ln.last])
+                --ln.last;
             if (nM >= 2 && ln.last > ln.first) {
                 const std::size_t a = ln.first, b = ln.last;
                 ln.upper_ok = tail(b - 1, b, ln.upper_a, ln.upper_b);
@@ -158,7 +164,8 @@ TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok
         return std::min(std::max(v, lo), hi);
     };
     const double Lc = range("L", L, L_.front(), L_.back(), policy_.clamp_L);
-    const double lnk = std::log(range("kappa", kappa, std::exp(lnk_.front()), std::exp(lnk_.back()), policy_.clamp_kappa));
+    const double lnk =
+        std::log(range("kappa", kappa, std::exp(lnk_.front()), std::exp(lnk_.back()), policy_.clamp_kappa));
     const HermiteWeights wL = hermite_weights(L_, Lc);
     const HermiteWeights wk = hermite_weights(lnk_, lnk);
     const double lnM = std::log(M);
@@ -193,8 +200,9 @@ TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok
                 *ok_out = false;
                 return out;
             }
-            throw Error("table " + name_ + ": no valid data near M = " + format_value(M) + " on the line L = " +
-                        format_value(L_[used[u].iL]) + ", kappa = " + format_value(std::exp(lnk_[used[u].ik])) +
+            throw Error("table " + name_ + ": no valid data near M = " + format_value(M) +
+                        " on the line L = " + format_value(L_[used[u].iL]) +
+                        ", kappa = " + format_value(std::exp(lnk_[used[u].ik])) +
                         " (a case there did not converge, or the M tail cannot be fitted)");
         }
         out.flags |= s.flags;
@@ -226,7 +234,9 @@ TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok
     return out;
 }
 
-TableSample TableField::evaluate(double M, double L, double kappa) const { return evaluate_impl(M, L, kappa, nullptr); }
+TableSample TableField::evaluate(double M, double L, double kappa) const {
+    return evaluate_impl(M, L, kappa, nullptr);
+}
 
 bool TableField::covers(double M, double L, double kappa) const {
     bool ok = false;

@@ -5,9 +5,9 @@
 /// ln(1 - Delta_inf) (exactly linear in ln M for the paper's form 1 - p M^q) wherever the line has
 /// Delta_inf < 1, else as is; the damping as ln C. Beyond the tabulated M range the line is continued
 /// by the power law through its two end points (1 - p M^q, resp. C = r M^s), joined C1 and flagged; a
-/// line whose last (or first) cases did not converge starts its tail at its last (first) valid case. Outside the L or kappa range: an
-/// error, unless clamping is requested. Cases that did not converge are never used: a query that needs
-/// one throws, naming the case.
+/// line whose last (or first) cases did not converge starts its tail at its last (first) valid case. Outside
+/// the L or kappa range: an error, unless clamping is requested. Cases that did not converge are never used:
+/// a query that needs one throws, naming the case.
 
 #include "common/ehl_table.hpp"
 
@@ -39,8 +39,8 @@ public:
         power,    ///< positive field interpolated as ln(value): tails r M^s
     };
     TableField() = default;
-    TableField(const EhlTable& t, const std::vector<double>& values, const std::vector<std::int32_t>& status, Kind kind,
-               std::string name, TableRangePolicy policy = {});
+    TableField(const EhlTable& t, const std::vector<double>& values, const std::vector<std::int32_t>& status,
+               Kind kind, std::string name, TableRangePolicy policy = {});
 
     TableSample evaluate(double M, double L, double kappa) const;
     const std::string& name() const { return name_; }
@@ -52,7 +52,7 @@ private:
         std::vector<double> y;     ///< (transformed) values along ln M
         std::vector<double> slope; ///< PCHIP slopes (within valid runs)
         std::vector<char> valid;
-        bool log1m = false;        ///< approach lines: y = ln(1 - Delta_inf)
+        bool log1m = false; ///< approach lines: y = ln(1 - Delta_inf)
         // tails: y = a + b lnM in transformed space of the tail (approach: ln(1 - y) = ln p + q lnM)
         std::size_t first = 0, last = 0; ///< first and last valid node (tails start there)
         bool lower_ok = false, upper_ok = false;

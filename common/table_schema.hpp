@@ -27,26 +27,27 @@ inline constexpr const char* residual = "/stiffness/residual";   ///< final Reyn
 inline constexpr const char* wall_s = "/stiffness/wall_s";       ///< wall time of the case [s]
 
 // Transient (damping) results, dims (kappa, L, M), written by the transient issue.
-inline constexpr const char* damping_C = "/damping/C";                        ///< dimensionless damping C (eq 9) [-]
-inline constexpr const char* damping_status = "/damping/status";              ///< CaseStatus code (int32)
-inline constexpr const char* damping_numerical = "/damping/numerical_error";  ///< estimated numerical part of C [-]
-inline constexpr const char* damping_fit_rms = "/damping/fit_rms";            ///< rms misfit of the eq 8 fit [-]
+inline constexpr const char* damping_C = "/damping/C";           ///< dimensionless damping C (eq 9) [-]
+inline constexpr const char* damping_status = "/damping/status"; ///< CaseStatus code (int32)
+inline constexpr const char* damping_numerical =
+    "/damping/numerical_error";                                    ///< estimated numerical part of C [-]
+inline constexpr const char* damping_fit_rms = "/damping/fit_rms"; ///< rms misfit of the eq 8 fit [-]
 inline constexpr const char* damping_group = "/damping";
-inline constexpr const char* attr_omega = "omega";                            ///< on /damping: Omega of the runs [-]
+inline constexpr const char* attr_omega = "omega"; ///< on /damping: Omega of the runs [-]
 
 // Root attributes.
 inline constexpr const char* attr_schema_version = "schema_version";
 inline constexpr const char* attr_format = "format";
 inline constexpr const char* attr_program_version = "program_version";
 inline constexpr const char* attr_git_commit = "git_commit";
-inline constexpr const char* attr_created = "created";          ///< ISO 8601 UTC
-inline constexpr const char* attr_grid = "grid";                ///< points per side of the finest grid
-inline constexpr const char* attr_domain_rule = "domain_rule";  ///< text of the inlet/outlet rule
-inline constexpr const char* attr_viscosity = "viscosity";      ///< roelands | barus
-inline constexpr const char* attr_density = "density";          ///< dowson-higginson | incompressible
-inline constexpr const char* attr_z = "z";                      ///< Roelands z [-]
-inline constexpr const char* attr_p0 = "p0";                    ///< Roelands p0 [Pa]
-inline constexpr const char* attr_alpha_ref = "alpha_ref";      ///< closure p_h = alpha_bar/alpha_ref [1/Pa]
+inline constexpr const char* attr_created = "created";           ///< ISO 8601 UTC
+inline constexpr const char* attr_grid = "grid";                 ///< points per side of the finest grid
+inline constexpr const char* attr_domain_rule = "domain_rule";   ///< text of the inlet/outlet rule
+inline constexpr const char* attr_viscosity = "viscosity";       ///< roelands | barus
+inline constexpr const char* attr_density = "density";           ///< dowson-higginson | incompressible
+inline constexpr const char* attr_z = "z";                       ///< Roelands z [-]
+inline constexpr const char* attr_p0 = "p0";                     ///< Roelands p0 [Pa]
+inline constexpr const char* attr_alpha_ref = "alpha_ref";       ///< closure p_h = alpha_bar/alpha_ref [1/Pa]
 inline constexpr const char* attr_sweep_config = "sweep_config"; ///< full text of the sweep config
 inline constexpr const char* attr_failures = "failures";         ///< one line per failed case with its reason
 // Per-dataset attributes.

@@ -2,7 +2,6 @@
 #include "common/error.hpp"
 
 #include <gtest/gtest.h>
-
 #include <string>
 
 using namespace common;
@@ -70,7 +69,8 @@ TEST(Config, ErrorsNameKeyAndPosition) {
     EXPECT_EQ(message(s, "geometry.ball_diameter = 1e-3\n[sweeps]\nspeeds = [1]\n"),
               "case.toml:2:2: unknown section 'sweeps' (did you mean 'sweep'?)");
     EXPECT_EQ(message(s, "geometry.ball_diameter = 1e-3\nsweep.speeds = [1, -2]\n"),
-              "case.toml:2:7: sweep.speeds = [1, -2] rpm has entry -2 that is out of range (must be >= 0 and <= 1e+05)");
+              "case.toml:2:7: sweep.speeds = [1, -2] rpm has entry -2 that is out of range (must be >= 0 and "
+              "<= 1e+05)");
     EXPECT_EQ(message(s, "geometry.ball_diameter = 1e-3\ngeometry.balls = 2.5\n"),
               "case.toml:2:10: geometry.balls: expected an integer, got a number");
     const std::string syntax = message(s, "[geometry\nball_diameter = 1e-3\n");
@@ -98,14 +98,16 @@ TEST(Config, Overrides) {
 
 TEST(Config, EffectiveTomlRoundTrip) {
     const ConfigSchema s = schema();
-    const Config c = parse_config_string(s, "geometry.ball_diameter = 1e-3\n", "x", {"sweep.speeds=[0, 5.5]"});
+    const Config c =
+        parse_config_string(s, "geometry.ball_diameter = 1e-3\n", "x", {"sweep.speeds=[0, 5.5]"});
     const std::string text = c.to_toml();
     const Config d = parse_config_string(s, text, "effective");
     EXPECT_DOUBLE_EQ(d.real("geometry.ball_diameter"), 1e-3);
     EXPECT_EQ(d.real_list("sweep.speeds"), (std::vector<double>{0.0, 5.5}));
     EXPECT_EQ(d.string("name"), "test");
     EXPECT_NE(text.find("[geometry]"), std::string::npos);
-    EXPECT_NE(s.describe().find("geometry.ball_diameter (number, m) REQUIRED, > 0 and <= 1"), std::string::npos);
+    EXPECT_NE(s.describe().find("geometry.ball_diameter (number, m) REQUIRED, > 0 and <= 1"),
+              std::string::npos);
 }
 
 TEST(Config, DefaultSchemaValuesAreValidated) {

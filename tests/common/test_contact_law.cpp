@@ -3,9 +3,8 @@
 #include "common/error.hpp"
 #include "common/moes.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace common;
 
@@ -13,7 +12,9 @@ namespace {
 const double e_steel = reduced_modulus(206e9, 0.3, 206e9, 0.3);
 const Lubricant oil{0.1, 1e-8};
 // 6202-like inner contact: kappa ~ 0.1
-HertzGeometry inner() { return hertz_geometry(2.32e-3, 2.0e-2, e_steel); }
+HertzGeometry inner() {
+    return hertz_geometry(2.32e-3, 2.0e-2, e_steel);
+}
 } // namespace
 
 TEST(ContactLaw, DryHertz) {
@@ -131,7 +132,8 @@ TEST(ContactLaw, DimensionlessSpringEq10) {
         EXPECT_NEAR(s.I, 1.0, 1e-12);
         const double h = 1e-6;
         const double fd = (ehl_fit_dimensionless_force(d + h, M, L, kappa).I -
-                           ehl_fit_dimensionless_force(d - h, M, L, kappa).I) / (2 * h);
+                           ehl_fit_dimensionless_force(d - h, M, L, kappa).I) /
+                          (2 * h);
         EXPECT_NEAR(s.dI_dDelta, fd, 1e-6 * fd);
     }
 }

@@ -3,9 +3,8 @@
 #include "common/film_formulas.hpp"
 #include "common/moes.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace common;
 
@@ -43,7 +42,8 @@ TEST(EhlFits, DerivativeMatchesFiniteDifference) {
             const double L = 6.0;
             const double h = 1e-5;
             const double fd = (delta_inf_fit(M * std::exp(h), L, kappa).value -
-                               delta_inf_fit(M * std::exp(-h), L, kappa).value) / (2 * h);
+                               delta_inf_fit(M * std::exp(-h), L, kappa).value) /
+                              (2 * h);
             EXPECT_NEAR(delta_inf_fit(M, L, kappa).dlnM, fd, 1e-7 * std::fabs(fd) + 1e-12);
         }
     }
@@ -102,6 +102,9 @@ TEST(FilmFormulas, HamrockDowsonAgainstHandValue) {
     const double ep = 2.2637e11, Rx = 5e-3, f = 100.0, eta0 = 0.1, alpha = 1e-8, us = 2.0;
     const HamrockDowsonFilm h = hamrock_dowson_film(f, ep, Rx, 1.0, eta0, alpha, us);
     const double U = eta0 * 1.0 / (ep * Rx), G = alpha * ep, W = f / (ep * Rx * Rx);
-    EXPECT_NEAR(h.hc / Rx, 2.69 * std::pow(U, 0.67) * std::pow(G, 0.53) * std::pow(W, -0.067) * (1 - 0.61 * std::exp(-0.73)), 1e-15);
+    EXPECT_NEAR(h.hc / Rx,
+                2.69 * std::pow(U, 0.67) * std::pow(G, 0.53) * std::pow(W, -0.067) *
+                    (1 - 0.61 * std::exp(-0.73)),
+                1e-15);
     EXPECT_GT(h.hc, h.hmin);
 }

@@ -1,19 +1,18 @@
 #include "common/contact_law.hpp"
-#include "common/ehl_spring.hpp"
-#include "common/moes.hpp"
 #include "common/ehl_fits.hpp"
+#include "common/ehl_spring.hpp"
 #include "common/ehl_table.hpp"
 #include "common/error.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/interpolation.hpp"
+#include "common/moes.hpp"
 #include "common/output.hpp"
 #include "common/table_contact_law.hpp"
 #include "common/table_interpolator.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
+#include <gtest/gtest.h>
 
 using namespace common;
 namespace fs = std::filesystem;
@@ -22,7 +21,8 @@ namespace {
 
 std::vector<double> logspace(double a, double b, int n) {
     std::vector<double> v;
-    for (int i = 0; i < n; ++i) v.push_back(a * std::pow(b / a, static_cast<double>(i) / (n - 1)));
+    for (int i = 0; i < n; ++i)
+        v.push_back(a * std::pow(b / a, static_cast<double>(i) / (n - 1)));
     return v;
 }
 
@@ -80,7 +80,8 @@ TEST(Interpolation, HermiteWeightsReproduceCubicsAndAreC1) {
     // Three-point slopes are exact for quadratics, so the Hermite interpolant reproduces them.
     auto f = [](double t) { return 1.0 - 2.0 * t + 0.5 * t * t; };
     std::vector<double> y;
-    for (double t : x) y.push_back(f(t));
+    for (double t : x)
+        y.push_back(f(t));
     for (double t = 0.0; t <= 5.0; t += 0.173) {
         const HermiteWeights w = hermite_weights(x, t);
         double v = 0.0, sum = 0.0;
@@ -181,8 +182,8 @@ TEST(TableField, ExactAtNodesAndAccurateBetween) {
     for (std::size_t ik = 0; ik < t.kappa().size(); ik += 3)
         for (std::size_t iL = 0; iL < t.L().size(); iL += 2)
             for (std::size_t iM = 0; iM < t.M().size(); iM += 5)
-                EXPECT_NEAR(f.evaluate(t.M()[iM], t.L()[iL], t.kappa()[ik]).value, t.delta_inf[t.index(ik, iL, iM)],
-                            1e-13);
+                EXPECT_NEAR(f.evaluate(t.M()[iM], t.L()[iL], t.kappa()[ik]).value,
+                            t.delta_inf[t.index(ik, iL, iM)], 1e-13);
     // Between nodes against the smooth function the table was made from (Delta from -7 to 1):
     // relative error of the film-like part 1 - Delta, and absolute error where Delta > 0.
     double worst_rel = 0.0, worst_abs = 0.0;
@@ -211,7 +212,9 @@ TEST(TableField, C1AndMonotoneInM) {
         EXPECT_GT(s.value, prev);
         prev = s.value;
         const double h = 1e-6;
-        const double fd = (f.evaluate(M * std::exp(h), 7.0, 0.12).value - f.evaluate(M * std::exp(-h), 7.0, 0.12).value) / (2 * h);
+        const double fd =
+            (f.evaluate(M * std::exp(h), 7.0, 0.12).value - f.evaluate(M * std::exp(-h), 7.0, 0.12).value) /
+            (2 * h);
         EXPECT_NEAR(s.dlnM, fd, 1e-5 * std::fabs(fd) + 1e-9) << M;
     }
     // Beyond the table: power-law tails, flagged.
@@ -222,8 +225,10 @@ TEST(TableField, C1AndMonotoneInM) {
 
 TEST(TableField, RangeErrorsAndFailedCases) {
     EhlTable t = fit_table(12);
-    EXPECT_THROW(TableField(t, t.delta_inf, t.status, TableField::Kind::approach, "d").evaluate(100, 30, 0.5), Error);
-    EXPECT_THROW(TableField(t, t.delta_inf, t.status, TableField::Kind::approach, "d").evaluate(100, 5, 0.03), Error);
+    EXPECT_THROW(TableField(t, t.delta_inf, t.status, TableField::Kind::approach, "d").evaluate(100, 30, 0.5),
+                 Error);
+    EXPECT_THROW(TableField(t, t.delta_inf, t.status, TableField::Kind::approach, "d").evaluate(100, 5, 0.03),
+                 Error);
     TableRangePolicy clamp;
     clamp.clamp_L = true;
     const TableField fc(t, t.delta_inf, t.status, TableField::Kind::approach, "d", clamp);
@@ -238,12 +243,14 @@ TEST(TableField, RangeErrorsAndFailedCases) {
     EXPECT_TRUE(fb.covers(t.M()[2], t.L()[5], 1.0));
     // Failed cases at the top of a line: the tail starts at the last valid case (flagged).
     EhlTable u = fit_table(12);
-    for (std::size_t iM = 9; iM < 12; ++iM) u.status[u.index(6, 5, iM)] = 1;
+    for (std::size_t iM = 9; iM < 12; ++iM)
+        u.status[u.index(6, 5, iM)] = 1;
     const TableField fu(u, u.delta_inf, u.status, TableField::Kind::approach, "d");
     const double Mtop = u.M()[10];
     const TableSample st = fu.evaluate(Mtop, u.L()[5], 1.0);
     EXPECT_TRUE(st.flags & contact_flag_M_above_fit);
-    EXPECT_NEAR(st.value, delta_inf_fit(Mtop, u.L()[5], 1.0, MRange::power_law).value, 1e-12); // eq 6 is a power law: exact tail
+    EXPECT_NEAR(st.value, delta_inf_fit(Mtop, u.L()[5], 1.0, MRange::power_law).value,
+                1e-12); // eq 6 is a power law: exact tail
 }
 
 TEST(TableContactLaw, AgreesWithTheFitItWasMadeFrom) {

@@ -1,9 +1,8 @@
 #include "common/elliptic.hpp"
 #include "common/error.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 using namespace common;
@@ -15,7 +14,8 @@ TEST(Elliptic, CircularLimit) {
 }
 
 TEST(Elliptic, ParameterHalfAgainstTabulated) {
-    // m = 0.5 <=> kappa = sqrt(0.5); Abramowitz & Stegun table 17.1: K = 1.854074677301372, E = 1.350643881047675
+    // m = 0.5 <=> kappa = sqrt(0.5); Abramowitz & Stegun table 17.1: K = 1.854074677301372, E
+    // = 1.350643881047675
     const auto ke = elliptic_ke(std::sqrt(0.5));
     EXPECT_NEAR(ke.K, 1.854074677301372, 1e-14);
     EXPECT_NEAR(ke.E, 1.350643881047675, 3e-13);

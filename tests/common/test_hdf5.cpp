@@ -1,10 +1,9 @@
 #include "common/error.hpp"
 #include "common/hdf5_file.hpp"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 
 using namespace common;
 namespace fs = std::filesystem;

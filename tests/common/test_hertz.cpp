@@ -1,9 +1,8 @@
 #include "common/error.hpp"
 #include "common/hertz.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 using namespace common;
@@ -12,7 +11,9 @@ namespace {
 const double e_steel = reduced_modulus(206e9, 0.3, 206e9, 0.3);
 }
 
-TEST(Hertz, ReducedModulusSteel) { EXPECT_NEAR(e_steel, 206e9 / 0.91, 1e-3); }
+TEST(Hertz, ReducedModulusSteel) {
+    EXPECT_NEAR(e_steel, 206e9 / 0.91, 1e-3);
+}
 
 TEST(Hertz, CircularClosedForm) {
     // Ball of radius r on a flat: classic Hertz with R_eff = r, 1/E* = 2/E':
@@ -68,7 +69,8 @@ TEST(Hertz, StiffnessMatchesFiniteDifference) {
     const double f = 30.0;
     const HertzContact c = hertz_contact(g, f);
     const double h = 1e-5 * c.approach;
-    const double fd = (hertz_load_from_approach(g, c.approach + h) - hertz_load_from_approach(g, c.approach - h)) / (2 * h);
+    const double fd =
+        (hertz_load_from_approach(g, c.approach + h) - hertz_load_from_approach(g, c.approach - h)) / (2 * h);
     EXPECT_NEAR(c.stiffness, fd, 1e-7 * fd);
 }
 

@@ -1,9 +1,8 @@
 #include "common/error.hpp"
 #include "common/lubricant.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace common;
 
@@ -44,7 +43,8 @@ TEST(Lubricant, ScaledMatchesDimensionalAndDerivatives) {
         EXPECT_NEAR(s.rho(P), density_ratio(lub, P * p_h), 1e-15);
         const double h = 1e-6;
         if (P > 0.0) {
-            EXPECT_NEAR(s.dln_eta_dP(P), (s.ln_eta(P + h) - s.ln_eta(P - h)) / (2 * h), 1e-6 * s.dln_eta_dP(P));
+            EXPECT_NEAR(s.dln_eta_dP(P), (s.ln_eta(P + h) - s.ln_eta(P - h)) / (2 * h),
+                        1e-6 * s.dln_eta_dP(P));
             EXPECT_NEAR(s.drho_dP(P), (s.rho(P + h) - s.rho(P - h)) / (2 * h), 1e-8);
         }
     }

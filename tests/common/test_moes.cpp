@@ -2,9 +2,8 @@
 #include "common/hertz.hpp"
 #include "common/moes.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 using namespace common;
