@@ -116,7 +116,7 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
     m.viscosity = str(t::attr_viscosity);
     m.density = str(t::attr_density);
     m.sweep_config = str(t::attr_sweep_config);
-    m.failures = str(t::attr_failures);
+    if (f.exists(t::failures)) m.failures = f.read_text(t::failures);
     m.grid = f.attribute_int("/", t::attr_grid);
     m.z = f.attribute_double("/", t::attr_z);
     m.p0 = f.attribute_double("/", t::attr_p0);
@@ -166,7 +166,7 @@ void EhlTable::write(const std::filesystem::path& path) const {
         f.set_attribute("/", t::attr_p0, meta.p0);
         f.set_attribute("/", t::attr_alpha_ref, meta.alpha_ref);
         f.set_attribute("/", t::attr_sweep_config, meta.sweep_config);
-        f.set_attribute("/", t::attr_failures, meta.failures);
+
         f.write(t::axis_M, M_);
         f.write(t::axis_L, L_);
         f.write(t::axis_kappa, kappa_);
@@ -191,6 +191,8 @@ void EhlTable::write(const std::filesystem::path& path) const {
         f.set_attribute(t::status, t::attr_meaning,
                         "-1 not computed, 0 converged, 1 max cycles, 2 diverged, 3 invalid input, 4 flagged");
         f.set_attribute("/stiffness", "layout", layout);
+        f.write_text(t::failures, meta.failures);
+        f.set_attribute(t::failures, t::attr_meaning, "one line per case that did not converge: M, L, kappa, status, reason");
         if (damping) {
             const TableDamping& d = *damping;
             ds(t::damping_C, d.C, "-", "dimensionless damping C = c a u_s K/(4 f R E) (eq 9)");

@@ -181,6 +181,45 @@ void File::write(const std::string& path, std::span<const std::int64_t> data,
     write_raw(path, H5T_NATIVE_INT64, data.data(), data.size(), dims);
 }
 
+void File::write_text(const std::string& path, const std::string& text) {
+    create_group(parent_of(path));
+    if (exists(path) && H5Ldelete(h_.get(), path.c_str(), H5P_DEFAULT) < 0) fail(path, "cannot replace dataset");
+    Handle type(H5Tcopy(H5T_C_S1));
+    if (!type.valid() || H5Tset_size(type.get(), text.empty() ? 1 : text.size()) < 0 ||
+        H5Tset_strpad(type.get(), H5T_STR_NULLPAD) < 0 || H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0)
+        fail(path, "cannot build string type");
+    Handle space(H5Screate(H5S_SCALAR));
+    Handle ds(H5Dcreate2(h_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    const char zero = '\0';
+    if (!ds.valid() || H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.empty() ? &zero : text.data()) < 0)
+        fail(path, "cannot write text dataset");
+}
+
+std::string File::read_text(const std::string& path) const {
+    Handle ds = open_object(path);
+    if (H5Iget_type(ds.get()) != H5I_DATASET) fail(path, "not a dataset");
+    Handle type(H5Dget_type(ds.get()));
+    if (!type.valid() || H5Tget_class(type.get()) != H5T_STRING) fail(path, "dataset is not text");
+    if (H5Tis_variable_str(type.get()) > 0) {
+        char* buf = nullptr;
+        Handle mem(H5Tcopy(H5T_C_S1));
+        if (!mem.valid() || H5Tset_size(mem.get(), H5T_VARIABLE) < 0 ||
+            H5Tset_cset(mem.get(), H5Tget_cset(type.get())) < 0 ||
+            H5Dread(ds.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &buf) < 0)
+            fail(path, "cannot read text dataset");
+        std::string t = buf ? buf : "";
+        H5free_memory(buf);
+        return t;
+    }
+    const std::size_t n = H5Tget_size(type.get());
+    std::string t(n, '\0');
+    if (n > 0 && H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, t.data()) < 0)
+        fail(path, "cannot read text dataset (truncated or corrupt file?)");
+    const auto end = t.find('\0');
+    if (end != std::string::npos) t.resize(end);
+    return t;
+}
+
 std::vector<std::size_t> File::dims(const std::string& path) const {
     Handle ds = open_object(path);
     if (H5Iget_type(ds.get()) != H5I_DATASET) fail(path, "not a dataset");

@@ -66,6 +66,11 @@ public:
     /// One-dimensional convenience overloads.
     void write(const std::string& path, const std::vector<double>& data) { write(path, data, {data.size()}); }
 
+    /// Writes a text of any length as a scalar string dataset (attributes are limited to 64 KiB).
+    void write_text(const std::string& path, const std::string& text);
+    /// Reads a scalar string dataset.
+    std::string read_text(const std::string& path) const;
+
     Array<double> read_double(const std::string& path) const;
     Array<std::int32_t> read_int32(const std::string& path) const;
     Array<std::int64_t> read_int64(const std::string& path) const;

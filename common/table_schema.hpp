@@ -49,7 +49,7 @@ inline constexpr const char* attr_z = "z";                       ///< Roelands z
 inline constexpr const char* attr_p0 = "p0";                     ///< Roelands p0 [Pa]
 inline constexpr const char* attr_alpha_ref = "alpha_ref";       ///< closure p_h = alpha_bar/alpha_ref [1/Pa]
 inline constexpr const char* attr_sweep_config = "sweep_config"; ///< full text of the sweep config
-inline constexpr const char* attr_failures = "failures";         ///< one line per failed case with its reason
+inline constexpr const char* failures = "/stiffness/failures";  ///< text dataset: one line per failed case with its reason
 // Per-dataset attributes.
 inline constexpr const char* attr_unit = "unit";
 inline constexpr const char* attr_meaning = "meaning";

@@ -24,7 +24,7 @@ for d in ["/axes/M", "/axes/L", "/axes/kappa", "/stiffness/delta_inf", "/stiffne
           "/stiffness/pmax", "/stiffness/status", "/stiffness/residual"]:
     if not np.array_equal(a[d][()], b[d][()]):
         sys.exit(f"differs: {d}: {a[d][()]} vs {b[d][()]}")
-if a.attrs["failures"] != b.attrs["failures"]:
+if a["/stiffness/failures"][()] != b["/stiffness/failures"][()]:
     sys.exit("differs: failures attribute")
 print("identical:", sys.argv[1], sys.argv[2])
 PY
