@@ -18,6 +18,7 @@ enum ContactFlag : unsigned {
     contact_flag_M_above_fit = 1u << 1,         ///< M > M_max of the fits: power-law tail towards Hertz
     contact_flag_damping_noncircular = 1u << 2, ///< damping fit (kappa = 1 only) applied at kappa < 1
     contact_flag_dry_no_speed = 1u << 3,        ///< u_s = 0: the EHL law reduces to dry Hertz
+    contact_flag_table_gap = 1u << 5, ///< a single failed table case was bridged by its neighbours in M
 };
 
 /// Response of a contact at one state.

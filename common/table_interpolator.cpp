@@ -50,20 +50,32 @@ TableField::TableField(const EhlTable& t, const std::vector<double>& values,
                     ln.y[m] = ln.valid[m] ? v : 0.0;
                 }
             }
-            // PCHIP slopes on each run of valid nodes.
+            // PCHIP slopes on each run of valid nodes; a single invalid node inside a run is bridged.
+            ln.bridged.assign(nM, 0);
+            for (std::size_t m = 1; m + 1 < nM; ++m)
+                ln.bridged[m] = !ln.valid[m] && ln.valid[m - 1] && ln.valid[m + 1];
             std::size_t a = 0;
             while (a < nM) {
                 if (!ln.valid[a]) {
                     ++a;
                     continue;
                 }
+                std::vector<std::size_t> idx{a};
                 std::size_t b = a;
-                while (b + 1 < nM && ln.valid[b + 1])
+                while (b + 1 < nM && (ln.valid[b + 1] || ln.bridged[b + 1])) {
                     ++b;
-                if (b > a)
-                    pchip_slopes(std::span<const double>(lnM_).subspan(a, b - a + 1),
-                                 std::span<const double>(ln.y).subspan(a, b - a + 1),
-                                 std::span<double>(ln.slope).subspan(a, b - a + 1));
+                    if (ln.valid[b]) idx.push_back(b);
+                }
+                if (idx.size() >= 2) {
+                    std::vector<double> x, y, d(idx.size());
+                    for (std::size_t i : idx) {
+                        x.push_back(lnM_[i]);
+                        y.push_back(ln.y[i]);
+                    }
+                    pchip_slopes(x, y, d);
+                    for (std::size_t k = 0; k < idx.size(); ++k)
+                        ln.slope[idx[k]] = d[k];
+                }
                 a = b + 1;
             }
             // Power-law tails from the two end nodes, joined C1.
@@ -131,12 +143,21 @@ TableSample TableField::line_value(const Line& ln, double lnM, std::size_t, std:
         return s;
     }
     const int j = find_interval(lnM_, lnM);
-    if (!ln.valid[j] || !ln.valid[j + 1]) {
+    int j0 = j, j1 = j + 1;
+    if (!ln.valid[j0] && ln.bridged[j0]) {
+        --j0;
+        s.flags |= contact_flag_table_gap;
+    }
+    if (!ln.valid[j1] && ln.bridged[j1]) {
+        ++j1;
+        s.flags |= contact_flag_table_gap;
+    }
+    if (!ln.valid[j0] || !ln.valid[j1]) {
         ok = false;
         return s;
     }
     const HermiteSample h =
-        hermite_segment(lnM_[j], lnM_[j + 1], ln.y[j], ln.y[j + 1], ln.slope[j], ln.slope[j + 1], lnM);
+        hermite_segment(lnM_[j0], lnM_[j1], ln.y[j0], ln.y[j1], ln.slope[j0], ln.slope[j1], lnM);
     if (kind_ == Kind::power) {
         s.value = std::exp(h.value);
         s.dlnM = h.derivative * s.value;

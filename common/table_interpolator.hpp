@@ -5,7 +5,9 @@
 /// ln(1 - Delta_inf) (exactly linear in ln M for the paper's form 1 - p M^q) wherever the line has
 /// Delta_inf < 1, else as is; the damping as ln C. Beyond the tabulated M range the line is continued
 /// by the power law through its two end points (1 - p M^q, resp. C = r M^s), joined C1 and flagged; a
-/// line whose last (or first) cases did not converge starts its tail at its last (first) valid case. Outside
+/// line whose last (or first) cases did not converge starts its tail at its last (first) valid case. A
+/// single failed case between two valid ones in M is bridged by the PCHIP through the valid cases
+/// (flagged contact_flag_table_gap); two or more consecutive failed cases inside a line are an error. Outside
 /// the L or kappa range: an error, unless clamping is requested. Cases that did not converge are never used:
 /// a query that needs one throws, naming the case.
 
@@ -27,7 +29,7 @@ struct TableRangePolicy {
 struct TableSample {
     double value = 0.0; ///< field value [-]
     double dlnM = 0.0;  ///< d value / d ln M [-]
-    unsigned flags = 0; ///< common::ContactFlag bits: M below / above the table
+    unsigned flags = 0; ///< common::ContactFlag bits: M below / above the table, bridged gap
 };
 
 /// One field of a table (values on the (kappa, L, M) grid with a validity mask).
@@ -52,7 +54,8 @@ private:
         std::vector<double> y;     ///< (transformed) values along ln M
         std::vector<double> slope; ///< PCHIP slopes (within valid runs)
         std::vector<char> valid;
-        bool log1m = false; ///< approach lines: y = ln(1 - Delta_inf)
+        std::vector<char> bridged; ///< invalid node with valid neighbours on both sides
+        bool log1m = false;        ///< approach lines: y = ln(1 - Delta_inf)
         // tails: y = a + b lnM in transformed space of the tail (approach: ln(1 - y) = ln p + q lnM)
         std::size_t first = 0, last = 0; ///< first and last valid node (tails start there)
         bool lower_ok = false, upper_ok = false;

@@ -233,14 +233,21 @@ TEST(TableField, RangeErrorsAndFailedCases) {
     clamp.clamp_L = true;
     const TableField fc(t, t.delta_inf, t.status, TableField::Kind::approach, "d", clamp);
     EXPECT_NEAR(fc.evaluate(100, 30, 0.5).value, fc.evaluate(100, 25, 0.5).value, 1e-15);
-    // A failed case is never used.
+    // A failed case is never used: a single one is bridged by its neighbours (flagged), two in a row
+    // are an error.
     const std::size_t bad = t.index(6, 5, 6);
     t.status[bad] = 2;
+    t.delta_inf[bad] = -99.0;
     const TableField fb(t, t.delta_inf, t.status, TableField::Kind::approach, "d");
     const double Mbad = std::sqrt(t.M()[6] * t.M()[7]);
-    EXPECT_THROW(fb.evaluate(Mbad, t.L()[5], 1.0), Error);
-    EXPECT_FALSE(fb.covers(Mbad, t.L()[5], 1.0));
+    const TableSample sb = fb.evaluate(Mbad, t.L()[5], 1.0);
+    EXPECT_TRUE(sb.flags & contact_flag_table_gap);
+    EXPECT_NEAR(sb.value, delta_inf_fit(Mbad, t.L()[5], 1.0).value, 1e-9); // power-law data: exact in ln(1-D)
     EXPECT_TRUE(fb.covers(t.M()[2], t.L()[5], 1.0));
+    t.status[t.index(6, 5, 7)] = 2;
+    const TableField fb2(t, t.delta_inf, t.status, TableField::Kind::approach, "d");
+    EXPECT_THROW(fb2.evaluate(Mbad, t.L()[5], 1.0), Error);
+    EXPECT_FALSE(fb2.covers(Mbad, t.L()[5], 1.0));
     // Failed cases at the top of a line: the tail starts at the last valid case (flagged).
     EhlTable u = fit_table(12);
     for (std::size_t iM = 9; iM < 12; ++iM)
