@@ -7,7 +7,9 @@ add_library(ehl
   multigrid.cpp
   coefficient_kernel.cpp
   fas_cycle.cpp
-  steady_solver.cpp)
+  steady_solver.cpp
+  transient_solver.cpp
+  damping_fit.cpp)
 # exp/log of the lubricant laws vectorised through the SIMD math library (finite inputs by contract)
 set_source_files_properties(coefficient_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
 target_include_directories(ehl PUBLIC ${PROJECT_SOURCE_DIR})
@@ -24,5 +26,5 @@ add_library(ehl_sweep sweep_mpi.cpp)
 target_link_libraries(ehl_sweep PUBLIC ehl MPI::MPI_CXX ehlb::options)
 
 # ehl_tables: command line (`ehl_tables solve | sweep | info | fit`).
-add_executable(ehl_tables main.cpp solve_app.cpp table_app.cpp)
+add_executable(ehl_tables main.cpp solve_app.cpp table_app.cpp transient_app.cpp)
 target_link_libraries(ehl_tables PRIVATE ehl ehl_sweep common CLI11::CLI11 nlohmann_json::nlohmann_json ehlb::options)

@@ -10,9 +10,11 @@ namespace ehl {
 FasSolver::FasSolver(const CycleParams& p, const Physics& ph, const Grid& fine)
     : pb(p), phys(ph), relaxer(fine.nx, fine.ny) {
     std::vector<Grid> grids{fine};
-    while (grids.back().nx > pb.coarse_grid) grids.push_back(coarsen(grids.back()));
+    while (grids.back().nx > pb.coarse_grid)
+        grids.push_back(coarsen(grids.back()));
     std::reverse(grids.begin(), grids.end());
-    for (const auto& g : grids) lv.push_back(std::make_unique<Level>(g, phys));
+    for (const auto& g : grids)
+        lv.push_back(std::make_unique<Level>(g, phys));
     finest_size = fine.size();
 }
 
@@ -28,10 +30,13 @@ void FasSolver::sweep(Level& l) {
 
 void FasSolver::delta_update(Level& f) {
     const double r = load_residual(f);
-    double slope = std::max(1.5, pb.delta_min_slope); // d(load)/d(Delta) of the dry contact: 1.5
+    // d(residual)/d(Delta) = -(delta_coef + d(load)/d(Delta)); d(load)/d(Delta) of the dry contact: 1.5.
+    // delta_coef is 0 when steady and 4/(Omega^2 dT^2) with the transient equation of motion.
+    const double dc = f.delta_coef;
+    double slope = std::max(1.5, pb.delta_min_slope) + dc;
     if (sec_have && std::fabs(f.delta - sec_delta) > 1e-12) {
         const double s = -(r - sec_res) / (f.delta - sec_delta);
-        if (std::isfinite(s) && s > pb.delta_min_slope) slope = std::min(s, 1e4);
+        if (std::isfinite(s) && s > pb.delta_min_slope + dc) slope = std::min(s, 1e4 + dc);
     }
     sec_delta = f.delta;
     sec_res = r;
@@ -55,7 +60,8 @@ void FasSolver::cycle(int k) {
         coarse_solve(f, pb.coarse_iterations, pb.delta_in_cycle);
         return;
     }
-    for (int s = 0; s < pb.pre_sweeps; ++s) sweep(f);
+    for (int s = 0; s < pb.pre_sweeps; ++s)
+        sweep(f);
     compute_residual(f, phys, true);
     Level& c = *lv[k - 1];
     inject(f.P, c.P);
@@ -79,10 +85,12 @@ void FasSolver::cycle(int k) {
     refresh(c);
     restrict_full_weighting(f.res, c.f);
     for (int j = 1; j < c.g.ny - 1; ++j)
-        for (int i = 1; i < c.g.nx - 1; ++i) c.f(j, i) += reynolds_operator(c, phys, i, j);
+        for (int i = 1; i < c.g.nx - 1; ++i)
+            c.f(j, i) += reynolds_operator(c, phys, i, j);
     c.force_rhs = load_integral(c) + c.delta_coef * c.delta + load_residual(f);
     const int reps = (k - 1 == 0) ? 1 : pb.gamma;
-    for (int r = 0; r < reps; ++r) cycle(k - 1);
+    for (int r = 0; r < reps; ++r)
+        cycle(k - 1);
     // coarse-grid correction where the fine pressure is positive, then projection; safeguarded by a
     // backtracking line search on the fine residual (a correction from a coarse grid that cannot
     // represent the contact is damped or rejected instead of destroying the iterate).
@@ -117,7 +125,8 @@ void FasSolver::cycle(int k) {
             refresh(f);
         }
     }
-    for (int s = 0; s < pb.post_sweeps; ++s) sweep(f);
+    for (int s = 0; s < pb.post_sweeps; ++s)
+        sweep(f);
 }
 
 } // namespace ehl

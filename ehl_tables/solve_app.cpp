@@ -1,19 +1,18 @@
 #include "ehl_tables/solve_app.hpp"
-#include "ehl_tables/table_app.hpp"
-
-#include "ehl_tables/steady_solver.hpp"
 
 #include "common/config.hpp"
 #include "common/error.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/output.hpp"
 #include "common/version.hpp"
+#include "ehl_tables/steady_solver.hpp"
+#include "ehl_tables/table_app.hpp"
+#include "ehl_tables/transient_app.hpp"
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace ehl {
@@ -40,9 +39,10 @@ common::ConfigSchema solve_schema() {
     s.real("kappa", d.kappa, "", "ellipticity a/b (x = rolling direction)", 0.03, 1.0);
     s.integer("grid", d.grid, "points per side of the finest grid, 2^k + 1", 5, 4097);
     s.string("viscosity", std::string("roelands"), "viscosity-pressure law", {"roelands", "barus"});
-    s.string("density", std::string("dowson-higginson"), "density-pressure law", {"dowson-higginson", "incompressible"});
-    s.real("alpha_ref", d.alpha_ref, "1/Pa", "closure p_h = alpha_bar/alpha_ref of Roelands/Dowson-Higginson", 0.0,
-           1e-6, true);
+    s.string("density", std::string("dowson-higginson"), "density-pressure law",
+             {"dowson-higginson", "incompressible"});
+    s.real("alpha_ref", d.alpha_ref, "1/Pa", "closure p_h = alpha_bar/alpha_ref of Roelands/Dowson-Higginson",
+           0.0, 1e-6, true);
     s.real("z", d.z, "", "Roelands pressure-viscosity index", 1e-3, 2.0);
     s.real("p0", d.p0, "Pa", "Roelands reference pressure", 0.0, 1e12, true);
     s.real("domain.x_in", 0.0, "", "inlet X = x/a (0 = rule from M, L, kappa)", -1e3, 0.0);
@@ -99,19 +99,25 @@ void write_h5(const std::string& target, const SolveInputs& in, const SteadySolu
     common::TemporaryFile tmp(target);
     {
         auto f = common::h5::File::create(tmp.path());
-        const std::size_t ny = static_cast<std::size_t>(s.P.rows()), nx = static_cast<std::size_t>(s.P.cols());
+        const std::size_t ny = static_cast<std::size_t>(s.P.rows()),
+                          nx = static_cast<std::size_t>(s.P.cols());
         f.write("/P", std::span<const double>(s.P.data(), ny * nx), {ny, nx});
         f.write("/H", std::span<const double>(s.H.data(), ny * nx), {ny, nx});
         f.write("/X", s.X);
         f.write("/Y", s.Y);
-        f.set_attribute("/P", "description", "P = p/p_h on the nodes, row j = Y_j, column i = X_i (X = rolling)");
+        f.set_attribute("/P", "description",
+                        "P = p/p_h on the nodes, row j = Y_j, column i = X_i (X = rolling)");
         f.set_attribute("/H", "description", "H = h/c (Hertzian approach c), same layout as /P");
         const nlohmann::json j = summary_json(in, s);
         for (const auto& [k, v] : j.items()) {
-            if (v.is_boolean()) f.set_attribute("/", k, static_cast<std::int64_t>(v.get<bool>() ? 1 : 0));
-            else if (v.is_number_integer()) f.set_attribute("/", k, v.get<std::int64_t>());
-            else if (v.is_number()) f.set_attribute("/", k, v.get<double>());
-            else if (v.is_string()) f.set_attribute("/", k, v.get<std::string>());
+            if (v.is_boolean())
+                f.set_attribute("/", k, static_cast<std::int64_t>(v.get<bool>() ? 1 : 0));
+            else if (v.is_number_integer())
+                f.set_attribute("/", k, v.get<std::int64_t>());
+            else if (v.is_number())
+                f.set_attribute("/", k, v.get<double>());
+            else if (v.is_string())
+                f.set_attribute("/", k, v.get<std::string>());
         }
         f.set_attribute("/", "domain", std::vector<double>{s.domain.x_in, s.domain.x_out, s.domain.y_half});
         f.set_attribute("/", "scaling", "Hertzian: X = x/a, Y = y/b, P = p/p_h, H = h/c, Delta = delta/c");
@@ -159,7 +165,8 @@ int run_solve(SolveInputs& in, CLI::App* sub) {
     if (in.json) {
         std::cout << summary_json(in, s).dump(2) << "\n";
     } else {
-        std::printf("ehl_tables solve: M = %g, L = %g, kappa = %g, grid %d^2 (coarsest %d^2), %s + %s, alpha_ref = %g 1/Pa\n"
+        std::printf("ehl_tables solve: M = %g, L = %g, kappa = %g, grid %d^2 (coarsest %d^2), %s + %s, "
+                    "alpha_ref = %g 1/Pa\n"
                     "  domain X [%g, %g], Y [-%g, %g]\n"
                     "  %s after %d cycles (%.1f work units, %.3f s): residual %.3e, force error %.3e\n"
                     "  Delta_inf = %.6f   hc = %.6f   hmin = %.6f   pmax = %.5f   (Hertzian units)\n"
@@ -180,13 +187,15 @@ int run_ehl_tables(int argc, char** argv) {
     CLI::App app{"ehl_tables: steady EHL point-contact solutions in the paper's Hertzian scaling "
                  "(Wijnant, Wensing, van Nijen 1999)"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", std::string(common::program_version()) + " (" + common::git_commit() + ")");
+    app.set_version_flag("--version",
+                         std::string(common::program_version()) + " (" + common::git_commit() + ")");
     SolveInputs in;
     auto* sub = app.add_subcommand("solve", "solve one steady EHL contact (issue 3)");
     SteadyProblem& p = in.problem;
     sub->add_option("--config", in.config, "TOML file with the same inputs (flags given here win)")
         ->check(CLI::ExistingFile);
-    sub->add_option("--set", in.overrides, "override a config key, e.g. --set solver.max_cycles=60 (repeatable)")
+    sub->add_option("--set", in.overrides,
+                    "override a config key, e.g. --set solver.max_cycles=60 (repeatable)")
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     sub->add_option("--M", p.M, "Moes load parameter M [-]");
@@ -205,15 +214,18 @@ int run_ehl_tables(int argc, char** argv) {
     sub->add_option("--tol-residual", p.tol_residual, "mean |Reynolds residual| tolerance");
     sub->add_option("--tol-force", p.tol_force, "load balance tolerance");
     sub->add_option("--tol-delta", p.tol_delta, "Delta change per cycle tolerance");
-    sub->add_option("--out", in.out, "write P, H, X, Y and all inputs/summary (attributes) to this HDF5 file");
+    sub->add_option("--out", in.out,
+                    "write P, H, X, Y and all inputs/summary (attributes) to this HDF5 file");
     sub->add_flag("--json", in.json, "print one JSON object on stdout");
     TableCommands tables(app);
+    TransientCommand transient(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
     if (const int rc = tables.run(argc, argv); rc >= 0) return rc;
+    if (const int rc = transient.run(); rc >= 0) return rc;
     return run_solve(in, sub);
 }
 

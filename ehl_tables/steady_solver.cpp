@@ -1,29 +1,32 @@
 #include "ehl_tables/steady_solver.hpp"
 
-#include "ehl_tables/discretization.hpp"
-#include "ehl_tables/fas_cycle.hpp"
-#include "ehl_tables/multigrid.hpp"
-
 #include "common/elliptic.hpp"
 #include "common/error.hpp"
 #include "common/film_formulas.hpp"
 #include "common/moes.hpp"
+#include "ehl_tables/discretization.hpp"
+#include "ehl_tables/fas_cycle.hpp"
+#include "ehl_tables/multigrid.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <memory>
 
 namespace ehl {
 
 const char* to_string(SolveStatus s) {
     switch (s) {
-    case SolveStatus::converged: return "converged";
-    case SolveStatus::max_cycles: return "max_cycles";
-    case SolveStatus::diverged: return "diverged";
-    case SolveStatus::invalid_input: return "invalid_input";
+    case SolveStatus::converged:
+        return "converged";
+    case SolveStatus::max_cycles:
+        return "max_cycles";
+    case SolveStatus::diverged:
+        return "diverged";
+    case SolveStatus::invalid_input:
+        return "invalid_input";
     }
     return "unknown";
 }
@@ -38,8 +41,8 @@ void validate(const SteadyProblem& p) {
     if (!is_multigrid_size(p.grid) || p.grid > 4097)
         throw common::Error("grid = " + std::to_string(p.grid) + " is not 2^k + 1 in [5, 4097]");
     if (!is_multigrid_size(p.coarse_grid) || p.coarse_grid > p.grid)
-        throw common::Error("coarse_grid = " + std::to_string(p.coarse_grid) + " is not 2^k + 1 in [5, grid = " +
-                            std::to_string(p.grid) + "]");
+        throw common::Error("coarse_grid = " + std::to_string(p.coarse_grid) +
+                            " is not 2^k + 1 in [5, grid = " + std::to_string(p.grid) + "]");
     common::require_positive("tol_residual", p.tol_residual);
     common::require_positive("tol_force", p.tol_force);
     common::require_positive("tol_delta", p.tol_delta);
@@ -87,9 +90,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-bool finite_field(const Field& a) { return a.allFinite(); }
+bool finite_field(const Field& a) {
+    return a.allFinite();
+}
 
-/// H at (0, 0): Y = 0 is the centre row; cubic Lagrange interpolation in X.
+} // namespace
+
 double centre_film(const Grid& g, const Field& H) {
     const int j = (g.ny - 1) / 2;
     const double u = (0.0 - g.x0) / g.hx;
@@ -101,6 +107,8 @@ double centre_film(const Grid& g, const Field& H) {
     return y0 * (-t * (t - 1) * (t - 2) / 6) + y1 * ((t + 1) * (t - 1) * (t - 2) / 2) +
            y2 * (-(t + 1) * t * (t - 2) / 2) + y3 * ((t + 1) * t * (t - 1) / 6);
 }
+
+namespace {
 
 SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* start) {
     const SteadyProblem& pb = pb0;
@@ -150,7 +158,8 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
     // started at the largest lighter load it can resolve (h^2 <= coarse_film_factor * hc estimate).
     auto physics_for = [&](double m) {
         const double ab = common::alpha_bar(m, pb.L, pb.kappa);
-        return make_physics(m, pb.kappa, common::scale_with_closure(pb.viscosity, pb.density, ab, pb.alpha_ref, pb.z, pb.p0));
+        return make_physics(
+            m, pb.kappa, common::scale_with_closure(pb.viscosity, pb.density, ab, pb.alpha_ref, pb.z, pb.p0));
     };
     auto resolvable_load = [&](const Grid& g) {
         const double h2 = std::max(g.hx * g.hx, g.hy * g.hy);
@@ -196,8 +205,9 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
         s.coarse_solve(c, 4 * pb.coarse_iterations, true);
         if (pb.trace) {
             compute_residual(c, phys, true);
-            std::fprintf(stderr, "fmg coarsest (%d): res %.3e ferr %.3e delta %.6f hmin %.4g pmax %.4g\n", c.g.nx,
-                         mean_abs_residual(c), load_residual(c), c.delta, c.H.minCoeff(), c.P.maxCoeff());
+            std::fprintf(stderr, "fmg coarsest (%d): res %.3e ferr %.3e delta %.6f hmin %.4g pmax %.4g\n",
+                         c.g.nx, mean_abs_residual(c), load_residual(c), c.delta, c.H.minCoeff(),
+                         c.P.maxCoeff());
         }
         for (int k = 1; k <= s.ntop(); ++k) {
             Level& f = *s.lv[k];
@@ -223,8 +233,11 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
                     if (!pb.delta_in_cycle) s.delta_update(f);
                     if (pb.trace) {
                         compute_residual(f, phys, true);
-                        std::fprintf(stderr, "fmg level %d (%d) cycle %d: res %.3e ferr %.3e delta %.6f hmin %.4g pmax %.4g\n", k,
-                                     f.g.nx, r, mean_abs_residual(f), load_residual(f), f.delta, f.H.minCoeff(), f.P.maxCoeff());
+                        std::fprintf(
+                            stderr,
+                            "fmg level %d (%d) cycle %d: res %.3e ferr %.3e delta %.6f hmin %.4g pmax %.4g\n",
+                            k, f.g.nx, r, mean_abs_residual(f), load_residual(f), f.delta, f.H.minCoeff(),
+                            f.P.maxCoeff());
                     }
                 }
         }
@@ -262,8 +275,8 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
         ferr = load_residual(t);
         dd = std::fabs(t.delta - dold);
         if (pb.trace)
-            std::fprintf(stderr, "cycle %d: res %.3e ferr %.3e delta %.8f dd %.3e wu %.1f\n", cyc, res, ferr, t.delta,
-                         dd, s.work);
+            std::fprintf(stderr, "cycle %d: res %.3e ferr %.3e delta %.8f dd %.3e wu %.1f\n", cyc, res, ferr,
+                         t.delta, dd, s.work);
         if (!std::isfinite(res) || !std::isfinite(t.delta) || !finite_field(t.P)) {
             status = SolveStatus::diverged;
             reason = "non-finite iterate in cycle " + std::to_string(cyc);
@@ -288,9 +301,10 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
     }
     if (cyc > pb.max_cycles) cyc = pb.max_cycles;
     if (status == SolveStatus::max_cycles)
-        reason = std::string(stagnated ? "stagnated" : "not converged") + " after " + std::to_string(cyc) + " cycles: residual " +
-                 common::format_value(res) + " (tol " + common::format_value(pb.tol_residual) + "), force error " +
-                 common::format_value(ferr) + " (tol " + common::format_value(pb.tol_force) + "), Delta change " +
+        reason = std::string(stagnated ? "stagnated" : "not converged") + " after " + std::to_string(cyc) +
+                 " cycles: residual " + common::format_value(res) + " (tol " +
+                 common::format_value(pb.tol_residual) + "), force error " + common::format_value(ferr) +
+                 " (tol " + common::format_value(pb.tol_force) + "), Delta change " +
                  common::format_value(dd) + " (tol " + common::format_value(pb.tol_delta) + ")";
 
     // results (finite by construction: a non-finite iterate is replaced by zeros)
@@ -299,8 +313,10 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
     out.H = ok_fields ? t.H : Field::Zero(t.g.ny, t.g.nx);
     out.X.resize(t.g.nx);
     out.Y.resize(t.g.ny);
-    for (int i = 0; i < t.g.nx; ++i) out.X[i] = t.g.x(i);
-    for (int j = 0; j < t.g.ny; ++j) out.Y[j] = t.g.y(j);
+    for (int i = 0; i < t.g.nx; ++i)
+        out.X[i] = t.g.x(i);
+    for (int j = 0; j < t.g.ny; ++j)
+        out.Y[j] = t.g.y(j);
     out.delta_inf = ok_fields ? t.delta : 0.0;
     out.hc = ok_fields ? centre_film(t.g, t.H) : 0.0;
     out.hmin = ok_fields ? t.H.minCoeff() : 0.0;
@@ -379,7 +395,8 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
     }
     // continuation from lighter loads: M/2^k, ..., M/2, M
     std::vector<double> ladder;
-    for (double m = problem.M / 2.0; m >= 10.0 && ladder.size() < 8; m /= 2.0) ladder.push_back(m);
+    for (double m = problem.M / 2.0; m >= 10.0 && ladder.size() < 8; m /= 2.0)
+        ladder.push_back(m);
     if (ladder.empty()) return sol2;
     std::reverse(ladder.begin(), ladder.end());
     SteadyProblem sub = robust;

@@ -4,10 +4,9 @@
 /// balance closed through the approach Delta, continuation from lighter loads when the direct start fails.
 /// Everything in the paper's Hertzian scaling (X = x/a, Y = y/b, P = p/p_h, H = h/c, Delta = delta/c).
 
+#include "common/lubricant.hpp"
 #include "ehl_tables/grid.hpp"
 #include "ehl_tables/relaxation.hpp"
-
-#include "common/lubricant.hpp"
 
 #include <optional>
 #include <string>
@@ -28,12 +27,12 @@ const char* to_string(SolveStatus s);
 
 /// Input of one steady solve.
 struct SteadyProblem {
-    double M = 200.0;    ///< Moes load parameter [-]
-    double L = 10.0;     ///< Moes lubricant parameter [-] (0 = isoviscous)
-    double kappa = 1.0;  ///< ellipticity a/b in [0.03, 1] [-]
+    double M = 200.0;   ///< Moes load parameter [-]
+    double L = 10.0;    ///< Moes lubricant parameter [-] (0 = isoviscous)
+    double kappa = 1.0; ///< ellipticity a/b in [0.03, 1] [-]
     common::ViscosityModel viscosity = common::ViscosityModel::roelands;
     common::DensityModel density = common::DensityModel::dowson_higginson;
-    double alpha_ref = 2.2e-8; ///< closure p_h = alpha_bar/alpha_ref [1/Pa]
+    double alpha_ref = 2.2e-8;               ///< closure p_h = alpha_bar/alpha_ref [1/Pa]
     double z = common::roelands_z_default;   ///< Roelands index [-]
     double p0 = common::roelands_p0_default; ///< Roelands reference pressure [Pa]
     int grid = 129;                          ///< points per side of the finest grid, 2^k + 1 [-]
@@ -45,26 +44,27 @@ struct SteadyProblem {
     double stagnation_factor = 0.7;          ///< less than this factor over stagnation_cycles cycles [-]
     double coarse_film_factor = 0.4;         ///< coarsest grid: h^2 <= factor * (central film estimate) [-]
     std::optional<Domain> domain;            ///< computational domain; default: default_domain(M, L, kappa)
-    double tol_residual = 5e-5;///< mean |Reynolds residual| on the finest grid [-]
-    double tol_force = 1e-5;    ///< |1 - (3/(2 pi)) int P| [-]
-    double tol_delta = 1e-5;    ///< |Delta change| over the last cycle [-]
-    int max_cycles = 40;        ///< cycles on the finest grid after the FMG start, per strategy attempt [-]
-    int fmg_cycles = 2;         ///< cycles on each intermediate level during FMG [-]
-    int gamma = 1;              ///< cycle index: 1 = V-cycle, 2 = W-cycle [-]
-    int pre_sweeps = 1;         ///< relaxation sweeps before the coarse-grid correction [-]
-    int post_sweeps = 1;        ///< relaxation sweeps after it [-]
-    int coarse_iterations = 60; ///< (relaxation + Delta update) passes on the coarsest grid [-]
-    double delta_relax = 0.1;   ///< under-relaxation of the Delta update on the coarsest grid [-]
+    double tol_residual = 5e-5;              ///< mean |Reynolds residual| on the finest grid [-]
+    double tol_force = 1e-5;                 ///< |1 - (3/(2 pi)) int P| [-]
+    double tol_delta = 1e-5;                 ///< |Delta change| over the last cycle [-]
+    int max_cycles = 40;         ///< cycles on the finest grid after the FMG start, per strategy attempt [-]
+    int fmg_cycles = 2;          ///< cycles on each intermediate level during FMG [-]
+    int gamma = 1;               ///< cycle index: 1 = V-cycle, 2 = W-cycle [-]
+    int pre_sweeps = 1;          ///< relaxation sweeps before the coarse-grid correction [-]
+    int post_sweeps = 1;         ///< relaxation sweeps after it [-]
+    int coarse_iterations = 60;  ///< (relaxation + Delta update) passes on the coarsest grid [-]
+    double delta_relax = 0.1;    ///< under-relaxation of the Delta update on the coarsest grid [-]
     bool delta_in_cycle = false; ///< true: Delta updated on the coarsest grid inside the cycle (FAS);
                                  ///< false: outer secant update after each finest-grid cycle [-]
     double delta_outer_relax = 0.7; ///< relaxation of the outer secant Delta update [-]
-    double delta_min_slope = 0.05;  ///< lower bound of the secant slope d(load)/d(Delta) [-] (thick films are soft)
+    double delta_min_slope =
+        0.05; ///< lower bound of the secant slope d(load)/d(Delta) [-] (thick films are soft)
     bool correction_mask_neighbours = true; ///< no coarse-grid correction at nodes next to cavitation
-    bool line_search = false;   ///< damp/reject coarse-grid corrections that increase the fine residual
+    bool line_search = false;        ///< damp/reject coarse-grid corrections that increase the fine residual
     double line_search_growth = 1.0; ///< accepted growth of (mean |res| + |load residual|) [-]
-    bool continuation = true;   ///< on failure, retry from lighter loads (smaller M) [-]
-    RelaxParams relax;          ///< relaxation tuning
-    bool trace = false;         ///< print one line per cycle to stderr (diagnostics)
+    bool continuation = true;        ///< on failure, retry from lighter loads (smaller M) [-]
+    RelaxParams relax;               ///< relaxation tuning
+    bool trace = false;              ///< print one line per cycle to stderr (diagnostics)
 };
 
 /// Throws common::Error naming the first field out of range.
@@ -76,35 +76,38 @@ Domain default_domain(double M, double L, double kappa);
 
 /// Output of a steady solve. Fields P, H: Field layout of grid.hpp (row j = Y_j, column i = X_i).
 struct SteadySolution {
-    Field P;                 ///< pressure P = p/p_h [-]
-    Field H;                 ///< film H = h/c [-]
-    std::vector<double> X;   ///< node coordinates X_i [-]
-    std::vector<double> Y;   ///< node coordinates Y_j [-]
-    Domain domain;           ///< domain used
-    int grid = 0;            ///< points per side [-]
-    int coarse_grid = 0;     ///< points per side of the coarsest multigrid level used [-]
-    double delta_inf = 0.0;  ///< dimensionless approach Delta [-]
-    double hc = 0.0;         ///< H at X = Y = 0 (cubic interpolation in X) [-]
-    double hmin = 0.0;       ///< minimum of H over the grid [-]
-    double pmax = 0.0;       ///< maximum of P [-]
-    double hc_moes = 0.0;    ///< hc in Moes units hc/Rx (E' Rx/(eta0 u_s))^(1/2) [-]
-    double hmin_moes = 0.0;  ///< hmin in Moes units [-]
-    double alpha_bar = 0.0;  ///< alpha p_h [-]
-    double lambda = 0.0;     ///< eq 2 [-]
-    double p_h = 0.0;        ///< closure p_h = alpha_bar/alpha_ref [Pa]
+    Field P;                ///< pressure P = p/p_h [-]
+    Field H;                ///< film H = h/c [-]
+    std::vector<double> X;  ///< node coordinates X_i [-]
+    std::vector<double> Y;  ///< node coordinates Y_j [-]
+    Domain domain;          ///< domain used
+    int grid = 0;           ///< points per side [-]
+    int coarse_grid = 0;    ///< points per side of the coarsest multigrid level used [-]
+    double delta_inf = 0.0; ///< dimensionless approach Delta [-]
+    double hc = 0.0;        ///< H at X = Y = 0 (cubic interpolation in X) [-]
+    double hmin = 0.0;      ///< minimum of H over the grid [-]
+    double pmax = 0.0;      ///< maximum of P [-]
+    double hc_moes = 0.0;   ///< hc in Moes units hc/Rx (E' Rx/(eta0 u_s))^(1/2) [-]
+    double hmin_moes = 0.0; ///< hmin in Moes units [-]
+    double alpha_bar = 0.0; ///< alpha p_h [-]
+    double lambda = 0.0;    ///< eq 2 [-]
+    double p_h = 0.0;       ///< closure p_h = alpha_bar/alpha_ref [Pa]
     bool converged = false;
     SolveStatus status = SolveStatus::max_cycles;
-    std::string reason;      ///< why not converged (empty when converged)
-    double residual = 0.0;   ///< mean |Reynolds residual| on the finest grid [-]
-    double force_error = 0.0;///< 1 - (3/(2 pi)) int P [-]
-    double delta_change = 0.0; ///< |Delta change| over the last cycle [-]
-    int cycles = 0;          ///< cycles on the finest grid (after FMG), summed over strategy attempts [-]
-    double work_units = 0.0; ///< relaxation work in finest-grid sweep equivalents, all attempts [-]
+    std::string reason;         ///< why not converged (empty when converged)
+    double residual = 0.0;      ///< mean |Reynolds residual| on the finest grid [-]
+    double force_error = 0.0;   ///< 1 - (3/(2 pi)) int P [-]
+    double delta_change = 0.0;  ///< |Delta change| over the last cycle [-]
+    int cycles = 0;             ///< cycles on the finest grid (after FMG), summed over strategy attempts [-]
+    double work_units = 0.0;    ///< relaxation work in finest-grid sweep equivalents, all attempts [-]
     int continuation_steps = 0; ///< lighter-load solves used before this one [-]
-    int strategy = 1;        ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 continuation in M [-]
-    double M = 0.0;          ///< load parameter of this solution [-]
-    double wall_s = 0.0;     ///< wall time [s]
+    int strategy = 1;    ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 continuation in M [-]
+    double M = 0.0;      ///< load parameter of this solution [-]
+    double wall_s = 0.0; ///< wall time [s]
 };
+
+/// H at X = Y = 0 of a film on grid g (centre row Y = 0; cubic Lagrange interpolation in X) [-].
+double centre_film(const Grid& g, const Field& H);
 
 /// Solves the steady problem. `start` (optional): a previous solution used as initial guess (any grid or
 /// domain; resampled), e.g. for continuation. Never throws for bad numbers: invalid input returns

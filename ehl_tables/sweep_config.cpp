@@ -9,7 +9,8 @@ namespace ehl {
 std::vector<double> log_spaced(double lo, double hi, int count) {
     std::vector<double> v;
     if (count == 1) return {lo};
-    for (int i = 0; i < count; ++i) v.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (count - 1)));
+    for (int i = 0; i < count; ++i)
+        v.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (count - 1)));
     v.front() = lo;
     v.back() = hi;
     return v;
@@ -20,32 +21,67 @@ const common::ConfigSchema& sweep_schema() {
         common::ConfigSchema s;
         const SteadyProblem d;
         s.real_list("axes.M", std::vector<double>{}, "",
-                    "explicit load parameters M (if given, axes.M_min/M_max/M_count must not be)", 0.0, 1e9, true,
-                    true);
+                    "explicit load parameters M (if given, axes.M_min/M_max/M_count must not be)", 0.0, 1e9,
+                    true, true);
         s.real("axes.M_min", 5.0, "", "smallest M of the log-spaced M axis", 0.0, 1e9, true);
         s.real("axes.M_max", 2e4, "", "largest M of the log-spaced M axis", 0.0, 1e9, true);
         s.integer("axes.M_count", 31, "number of log-spaced M values", 1, 10000);
         s.real_list("axes.L", std::nullopt, "", "lubricant parameters L (strictly increasing)", 0.0, 100.0);
-        s.real_list("axes.kappa", std::nullopt, "", "ellipticities kappa = a/b (strictly increasing)", 0.03, 1.0);
+        s.real_list("axes.kappa", std::nullopt, "", "ellipticities kappa = a/b (strictly increasing)", 0.03,
+                    1.0);
         s.integer("solver.grid", d.grid, "points per side of the finest grid (2^k + 1)", 17, 4097);
         s.string("solver.viscosity", "roelands", "viscosity-pressure law", {"roelands", "barus"});
-        s.string("solver.density", "dowson-higginson", "density-pressure law", {"dowson-higginson", "incompressible"});
-        s.real("solver.alpha_ref", 1e-8, "1/Pa", "closure p_h = alpha_bar/alpha_ref of Roelands/Dowson-Higginson",
-               0.0, 1e-6, true);
+        s.string("solver.density", "dowson-higginson", "density-pressure law",
+                 {"dowson-higginson", "incompressible"});
+        s.real("solver.alpha_ref", 1e-8, "1/Pa",
+               "closure p_h = alpha_bar/alpha_ref of Roelands/Dowson-Higginson", 0.0, 1e-6, true);
         s.real("solver.z", common::roelands_z_default, "", "Roelands index z", 0.0, 2.0, true);
-        s.real("solver.p0", common::roelands_p0_default, "Pa", "Roelands reference pressure p0", 0.0, 1e12, true);
-        s.integer("solver.fine_grid", 0,
-                  "finer grid (2^k + 1) for the high-load cases M >= solver.fine_grid_M, whose thin films need "
-                  "it (0: solver.grid everywhere)",
-                  0, 4097);
-        s.real("solver.fine_grid_M", 1000.0, "", "load parameter from which solver.fine_grid is used", 0.0, 1e9,
+        s.real("solver.p0", common::roelands_p0_default, "Pa", "Roelands reference pressure p0", 0.0, 1e12,
                true);
+        s.integer(
+            "solver.fine_grid", 0,
+            "finer grid (2^k + 1) for the high-load cases M >= solver.fine_grid_M, whose thin films need "
+            "it (0: solver.grid everywhere)",
+            0, 4097);
+        s.real("solver.fine_grid_M", 1000.0, "", "load parameter from which solver.fine_grid is used", 0.0,
+               1e9, true);
         s.integer("solver.max_cycles", d.max_cycles, "multigrid cycles on the finest grid", 1, 100000);
-        s.real("solver.tol_residual", d.tol_residual, "", "mean |Reynolds residual| tolerance", 0.0, 1.0, true);
-        s.real("solver.tol_force", d.tol_force, "", "force-balance tolerance |1 - 3/(2 pi) int P|", 0.0, 1.0, true);
+        s.real("solver.tol_residual", d.tol_residual, "", "mean |Reynolds residual| tolerance", 0.0, 1.0,
+               true);
+        s.real("solver.tol_force", d.tol_force, "", "force-balance tolerance |1 - 3/(2 pi) int P|", 0.0, 1.0,
+               true);
         s.real("solver.tol_delta", d.tol_delta, "", "Delta change per cycle tolerance", 0.0, 1.0, true);
-        s.boolean("solver.continuation", d.continuation, "solver retries from lighter loads when a direct start fails");
-        s.boolean("sweep.retry", true, "retry a failed case once, starting from its converged neighbour in M");
+        s.boolean("solver.continuation", d.continuation,
+                  "solver retries from lighter loads when a direct start fails");
+        s.boolean("sweep.retry", true,
+                  "retry a failed case once, starting from its converged neighbour in M");
+        // [damping] must stay the last section (to_toml order): it is cut from the fingerprint when disabled
+        const DampingSweep dd;
+        s.boolean("damping.enabled", false,
+                  "compute the damping section /damping/* from transient runs (issue 6)");
+        s.real("damping.omega", dd.omega, "", "dimensionless frequency Omega of the transient runs (eq 5)",
+               0.0, 1e4, true);
+        s.real_list("damping.kappa", std::vector<double>{1.0}, "",
+                    "ellipticities where damping is computed (each must be on axes.kappa)", 0.03, 1.0);
+        s.real("damping.M_min", dd.M_min, "", "smallest M of the damping jobs", 0.0, 1e9);
+        s.real("damping.M_max", dd.M_max, "", "largest M of the damping jobs", 0.0, 1e9, true);
+        s.real("damping.L_max", dd.L_max, "", "largest L of the damping jobs", 0.0, 100.0);
+        s.integer("damping.grid", 0, "grid of the base transient run (0 = solver.grid)", 0, 4097);
+        s.integer("damping.coarse_grid", 0, "grid of the spatial error estimate (0 = (grid + 1)/2)", 0, 4097);
+        s.real("damping.dt", 0.0, "", "time step dT (0 = mesh size dX of the base grid)", 0.0, 10.0);
+        s.real("damping.dt_ratio", dd.dt_ratio, "",
+               "time step of the temporal error estimate = dt_ratio * dt", 0.05, 0.95);
+        s.real("damping.lift", dd.lift, "", "release: ball held at Delta_inf - lift, then let go", 0.0, 0.5,
+               true);
+        s.real("damping.t_end", dd.t_end, "", "end time T of each transient run (the fit window)", 0.0, 1e4,
+               true);
+        s.real("damping.flag_fraction", dd.flag_fraction, "",
+               "status flagged when |numerical part| > flag_fraction * C", 0.0, 10.0);
+        s.boolean(
+            "damping.estimate_error", true,
+            "estimate the numerical part of C from a second time step and a coarser grid (3 runs per value)");
+        s.integer("damping.spring_points", dd.spring_points,
+                  "steady solves of the self-consistent spring per grid", 2, 20);
         return s;
     }();
     return schema;
@@ -81,13 +117,15 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
     p.grid = static_cast<int>(cfg.integer("solver.grid"));
     {
         int g = p.grid - 1;
-        if (g < 16 || (g & (g - 1)) != 0) cfg.fail("solver.grid", "must be 2^k + 1 (17, 33, 65, 129, 257, ...)");
+        if (g < 16 || (g & (g - 1)) != 0)
+            cfg.fail("solver.grid", "must be 2^k + 1 (17, 33, 65, 129, 257, ...)");
     }
     s.fine_grid = static_cast<int>(cfg.integer("solver.fine_grid"));
     s.fine_grid_M = cfg.real("solver.fine_grid_M");
     if (s.fine_grid != 0) {
         int g = s.fine_grid - 1;
-        if (g < 16 || (g & (g - 1)) != 0) cfg.fail("solver.fine_grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
+        if (g < 16 || (g & (g - 1)) != 0)
+            cfg.fail("solver.fine_grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
     }
     p.viscosity = common::parse_viscosity_model(cfg.string("solver.viscosity"), "solver.viscosity");
     p.density = common::parse_density_model(cfg.string("solver.density"), "solver.density");
@@ -100,6 +138,48 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
     p.tol_delta = cfg.real("solver.tol_delta");
     p.continuation = cfg.boolean("solver.continuation");
     s.retry = cfg.boolean("sweep.retry");
+    DampingSweep& d = s.damping;
+    d.enabled = cfg.boolean("damping.enabled");
+    d.omega = cfg.real("damping.omega");
+    d.kappa = cfg.real_list("damping.kappa");
+    d.M_min = cfg.real("damping.M_min");
+    d.M_max = cfg.real("damping.M_max");
+    d.L_max = cfg.real("damping.L_max");
+    d.grid = static_cast<int>(cfg.integer("damping.grid"));
+    d.coarse_grid = static_cast<int>(cfg.integer("damping.coarse_grid"));
+    d.dt = cfg.real("damping.dt");
+    d.dt_ratio = cfg.real("damping.dt_ratio");
+    d.lift = cfg.real("damping.lift");
+    d.t_end = cfg.real("damping.t_end");
+    d.flag_fraction = cfg.real("damping.flag_fraction");
+    d.estimate_error = cfg.boolean("damping.estimate_error");
+    d.spring_points = static_cast<int>(cfg.integer("damping.spring_points"));
+    if (d.enabled) {
+        const int g = d.grid > 0 ? d.grid : p.grid;
+        if (!is_multigrid_size(g)) cfg.fail("damping.grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
+        const int gc = d.coarse_grid > 0 ? d.coarse_grid : (g + 1) / 2;
+        if (d.estimate_error && (!is_multigrid_size(gc) || gc >= g))
+            cfg.fail("damping.coarse_grid",
+                     "must be 0 or 2^k + 1 below the damping grid " + std::to_string(g));
+        if (!(d.M_max >= d.M_min)) cfg.fail("damping.M_max", "must not be below damping.M_min");
+        check_increasing(cfg, "damping.kappa", d.kappa);
+        std::vector<std::size_t> ks;
+        for (double k : d.kappa) {
+            std::size_t ik = s.kappa.size();
+            for (std::size_t i = 0; i < s.kappa.size(); ++i)
+                if (std::fabs(s.kappa[i] - k) <= 1e-12 * s.kappa[i]) ik = i;
+            if (ik == s.kappa.size())
+                cfg.fail("damping.kappa", "value " + common::format_value(k) + " is not on axes.kappa");
+            ks.push_back(ik);
+        }
+        for (std::size_t ik : ks)
+            for (std::size_t iL = 0; iL < s.L.size(); ++iL)
+                for (std::size_t iM = 0; iM < s.M.size(); ++iM)
+                    if (s.L[iL] <= d.L_max && s.M[iM] >= d.M_min && s.M[iM] <= d.M_max)
+                        s.damping_cases.push_back((ik * s.L.size() + iL) * s.M.size() + iM);
+        if (s.damping_cases.empty())
+            cfg.fail("damping.enabled", "no (kappa, L, M) case lies in the damping ranges");
+    }
     s.domain_rule = "ehl::default_domain(M, L, kappa) (steady_solver.cpp): inlet enlarged for small M";
     // Every case must be a valid solver input.
     for (double M : {s.M.front(), s.M.back()})
@@ -118,6 +198,11 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
                 }
             }
     s.effective_toml = cfg.to_toml();
+    if (!d.enabled) { // stiffness-only sweeps keep the config text (and journal fingerprint) of earlier
+                      // versions
+        const auto at = s.effective_toml.find("\n[damping]\n");
+        if (at != std::string::npos) s.effective_toml.resize(at);
+    }
     return s;
 }
 

@@ -2,9 +2,8 @@
 /// Configuration of an EHL table sweep (`ehl_tables sweep <sweep.toml>`, issue 5): the axes, the solver
 /// options of `ehl_tables solve` and the Roelands/Dowson-Higginson closure. Strict TOML (common/config).
 
-#include "ehl_tables/steady_solver.hpp"
-
 #include "common/config.hpp"
+#include "ehl_tables/steady_solver.hpp"
 
 #include <filesystem>
 #include <string>
@@ -12,29 +11,56 @@
 
 namespace ehl {
 
+/// Optional damping section of a sweep (`[damping]`, issue 6): transient runs at Omega for the kappa values
+/// listed, over the axes' (L, M) within [M_min, M_max] x [0, L_max], each with the numerical-error estimate.
+struct DampingSweep {
+    bool enabled = false;             ///< compute /damping/* (default false)
+    double omega = 5.130199320647456; ///< Omega of the transient runs (table attribute) [-]
+    std::vector<double> kappa;        ///< ellipticities where damping is computed (subset of axes.kappa) [-]
+    double M_min = 0.0;               ///< smallest M with damping [-]
+    double M_max = 1e9;               ///< largest M with damping [-]
+    double L_max = 100.0;             ///< largest L with damping [-]
+    int grid = 0;                     ///< grid of the base run (0 = solver.grid) [-]
+    int coarse_grid = 0;              ///< grid of the spatial error estimate (0 = (grid + 1)/2) [-]
+    double dt = 0.0;                  ///< time step (0 = dX of the base grid) [-]
+    double dt_ratio = 0.5;            ///< time step of the temporal error estimate = dt_ratio * dt [-]
+    double lift = 0.05;               ///< release lift of Delta [-]
+    double t_end = 10.0;              ///< end time of each run (the fit window) [-]
+    double flag_fraction = 0.2;       ///< flag C when |numerical part| > flag_fraction * C [-]
+    bool estimate_error = true; ///< run the two extra discretizations (else numerical_error = 0, unflagged)
+    int spring_points = 5;      ///< steady solves of the self-consistent spring per grid [-]
+};
+
 struct SweepConfig {
-    std::vector<double> M;      ///< load parameters, strictly increasing [-]
-    std::vector<double> L;      ///< lubricant parameters, strictly increasing [-]
-    std::vector<double> kappa;  ///< ellipticities, strictly increasing, in [0.03, 1] [-]
-    SteadyProblem solver;       ///< template of every case (M, L, kappa overwritten per case)
-    bool retry = true;          ///< retry a failed case once from a converged neighbour
-    int fine_grid = 0;          ///< grid of the high-load cases (0: solver.grid everywhere) [-]
-    double fine_grid_M = 0.0;   ///< cases with M >= this use fine_grid [-]
+    std::vector<double> M;     ///< load parameters, strictly increasing [-]
+    std::vector<double> L;     ///< lubricant parameters, strictly increasing [-]
+    std::vector<double> kappa; ///< ellipticities, strictly increasing, in [0.03, 1] [-]
+    SteadyProblem solver;      ///< template of every case (M, L, kappa overwritten per case)
+    bool retry = true;         ///< retry a failed case once from a converged neighbour
+    int fine_grid = 0;         ///< grid of the high-load cases (0: solver.grid everywhere) [-]
+    double fine_grid_M = 0.0;  ///< cases with M >= this use fine_grid [-]
     /// Grid of a case with load parameter M.
     int grid_for(double M) const { return fine_grid > 0 && M >= fine_grid_M ? fine_grid : solver.grid; }
     /// Text of the grid rule recorded in the table.
     std::string grid_rule() const;
-    std::string domain_rule;    ///< description of the domain rule recorded in the table
-    std::string effective_toml; ///< every key, as used
+    DampingSweep damping;                   ///< optional damping section
+    std::vector<std::size_t> damping_cases; ///< flat table indices (kappa, L, M) of the damping jobs
+    std::string domain_rule;                ///< description of the domain rule recorded in the table
+    std::string effective_toml; ///< every key, as used (the [damping] section only when enabled, so the
+                                ///< fingerprint of a stiffness-only sweep is that of earlier versions)
     std::string source;         ///< config file name
-    std::size_t cases() const { return M.size() * L.size() * kappa.size(); }
+    /// Steady (stiffness) cases: one per table entry.
+    std::size_t stiffness_cases() const { return M.size() * L.size() * kappa.size(); }
+    /// All jobs of the sweep: the stiffness cases (job = table index), then the damping jobs.
+    std::size_t cases() const { return stiffness_cases() + damping_cases.size(); }
 };
 
 /// The sweep config schema (every key with unit, default, range, doc).
 const common::ConfigSchema& sweep_schema();
 
 /// Reads and validates a sweep config; throws common::Error naming the key and its file position.
-SweepConfig load_sweep_config(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+SweepConfig load_sweep_config(const std::filesystem::path& path,
+                              const std::vector<std::string>& overrides = {});
 SweepConfig parse_sweep_config(const std::string& text, const std::string& source,
                                const std::vector<std::string>& overrides = {});
 

@@ -3,18 +3,16 @@
 #include "common/error.hpp"
 #include "common/output.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 namespace ehl {
 
@@ -32,12 +30,31 @@ std::string sweep_fingerprint(const SweepConfig& cfg) {
 }
 
 std::string to_json_line(const CaseRecord& r) {
-    nlohmann::json j{{"i", r.spec.index},     {"ik", r.spec.ik},         {"iL", r.spec.iL},
-                     {"iM", r.spec.iM},       {"M", r.spec.M},           {"L", r.spec.L},
-                     {"kappa", r.spec.kappa}, {"status", r.status},      {"delta_inf", r.delta_inf},
-                     {"hc", r.hc},            {"hmin", r.hmin},          {"pmax", r.pmax},
-                     {"residual", r.residual}, {"wall_s", r.wall_s},     {"attempts", r.attempts},
+    nlohmann::json j{{"i", r.spec.index},
+                     {"ik", r.spec.ik},
+                     {"iL", r.spec.iL},
+                     {"iM", r.spec.iM},
+                     {"M", r.spec.M},
+                     {"L", r.spec.L},
+                     {"kappa", r.spec.kappa},
+                     {"status", r.status},
+                     {"delta_inf", r.delta_inf},
+                     {"hc", r.hc},
+                     {"hmin", r.hmin},
+                     {"pmax", r.pmax},
+                     {"residual", r.residual},
+                     {"wall_s", r.wall_s},
+                     {"attempts", r.attempts},
                      {"reason", r.reason}};
+    if (r.spec.kind == CaseKind::damping) { // stiffness lines keep the format of earlier versions
+        j["kind"] = "damping";
+        j["ti"] = r.spec.table_index;
+        j["C"] = r.C;
+        j["numerical_error"] = r.numerical_error;
+        j["time_part"] = r.time_part;
+        j["space_part"] = r.space_part;
+        j["fit_rms"] = r.fit_rms;
+    }
     return j.dump() + "\n";
 }
 
@@ -61,6 +78,18 @@ bool from_json_line(const std::string& line, CaseRecord& r) {
         r.wall_s = j.at("wall_s").get<double>();
         r.attempts = j.at("attempts").get<int>();
         r.reason = j.at("reason").get<std::string>();
+        r.spec.kind = CaseKind::stiffness;
+        r.spec.table_index = r.spec.index;
+        if (j.contains("kind")) {
+            if (j.at("kind").get<std::string>() != "damping") return false;
+            r.spec.kind = CaseKind::damping;
+            r.spec.table_index = j.at("ti").get<std::size_t>();
+            r.C = j.at("C").get<double>();
+            r.numerical_error = j.at("numerical_error").get<double>();
+            r.time_part = j.at("time_part").get<double>();
+            r.space_part = j.at("space_part").get<double>();
+            r.fit_rms = j.at("fit_rms").get<double>();
+        }
     } catch (const nlohmann::json::exception&) {
         return false;
     }
@@ -89,9 +118,10 @@ std::string header_text(const SweepConfig& cfg) {
 SweepJournal SweepJournal::create(const fs::path& table, const SweepConfig& cfg) {
     const fs::path dir = directory_for(table);
     if (fs::exists(dir))
-        throw common::Error("journal " + dir.string() +
-                            " exists: a previous sweep of this table was interrupted; run with --resume to continue "
-                            "it, or remove the directory to start over");
+        throw common::Error(
+            "journal " + dir.string() +
+            " exists: a previous sweep of this table was interrupted; run with --resume to continue "
+            "it, or remove the directory to start over");
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw common::Error("journal " + dir.string() + ": cannot create: " + ec.message());
@@ -103,7 +133,8 @@ SweepJournal SweepJournal::resume(const fs::path& table, const SweepConfig& cfg)
     const fs::path dir = directory_for(table);
     const fs::path header = dir / "header.json";
     if (!fs::exists(header))
-        throw common::Error("--resume: no journal " + dir.string() + " (nothing to resume; run without --resume)");
+        throw common::Error("--resume: no journal " + dir.string() +
+                            " (nothing to resume; run without --resume)");
     std::ifstream in(header);
     std::stringstream ss;
     ss << in.rdbuf();
@@ -137,7 +168,8 @@ std::vector<CaseRecord> SweepJournal::read_all() const {
         }
     }
     std::vector<CaseRecord> v;
-    for (auto& [i, r] : by_index) v.push_back(std::move(r));
+    for (auto& [i, r] : by_index)
+        v.push_back(std::move(r));
     return v;
 }
 
@@ -145,7 +177,8 @@ void SweepJournal::open_part(int writer) {
     close_part();
     part_ = dir_ / ("part-w" + std::to_string(writer) + "-p" + std::to_string(::getpid()) + ".jsonl");
     fd_ = ::open(part_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw common::Error("journal part " + part_.string() + ": cannot open: " + std::strerror(errno));
+    if (fd_ < 0)
+        throw common::Error("journal part " + part_.string() + ": cannot open: " + std::strerror(errno));
     common::sync_file(part_); // the new file's directory entry is durable too
 }
 
@@ -158,14 +191,16 @@ void SweepJournal::append(const CaseRecord& r) {
         return v ? std::atol(v) : -1L;
     }();
     if (full_after >= 0 && appended_++ >= full_after)
-        throw common::Error("journal part " + part_.string() + ": write failed (disk full?): " + std::strerror(ENOSPC));
+        throw common::Error("journal part " + part_.string() +
+                            ": write failed (disk full?): " + std::strerror(ENOSPC));
     const std::string line = to_json_line(r);
     std::size_t done = 0;
     while (done < line.size()) {
         const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
         if (n < 0) {
             if (errno == EINTR) continue;
-            throw common::Error("journal part " + part_.string() + ": write failed (disk full?): " + std::strerror(errno));
+            throw common::Error("journal part " + part_.string() +
+                                ": write failed (disk full?): " + std::strerror(errno));
         }
         done += static_cast<std::size_t>(n);
     }
@@ -184,10 +219,13 @@ void SweepJournal::remove() {
     fs::remove_all(dir_, ec);
 }
 
-SweepJournal::SweepJournal(SweepJournal&& o) noexcept : dir_(std::move(o.dir_)), fd_(o.fd_), part_(std::move(o.part_)) {
+SweepJournal::SweepJournal(SweepJournal&& o) noexcept
+    : dir_(std::move(o.dir_)), fd_(o.fd_), part_(std::move(o.part_)) {
     o.fd_ = -1;
 }
 
-SweepJournal::~SweepJournal() { close_part(); }
+SweepJournal::~SweepJournal() {
+    close_part();
+}
 
 } // namespace ehl

@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "common/version.hpp"
+#include "ehl_tables/damping_fit.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -17,8 +18,15 @@ std::vector<CaseSpec> enumerate_cases(const SweepConfig& cfg) {
     std::size_t i = 0;
     for (std::size_t ik = 0; ik < cfg.kappa.size(); ++ik)
         for (std::size_t iL = 0; iL < cfg.L.size(); ++iL)
-            for (std::size_t iM = 0; iM < cfg.M.size(); ++iM)
-                v.push_back({i++, ik, iL, iM, cfg.M[iM], cfg.L[iL], cfg.kappa[ik]});
+            for (std::size_t iM = 0; iM < cfg.M.size(); ++iM) {
+                v.push_back({i, ik, iL, iM, cfg.M[iM], cfg.L[iL], cfg.kappa[ik], CaseKind::stiffness, i});
+                ++i;
+            }
+    const std::size_t nLM = cfg.L.size() * cfg.M.size();
+    for (std::size_t ti : cfg.damping_cases) {
+        const std::size_t ik = ti / nLM, iL = (ti % nLM) / cfg.M.size(), iM = ti % cfg.M.size();
+        v.push_back({i++, ik, iL, iM, cfg.M[iM], cfg.L[iL], cfg.kappa[ik], CaseKind::damping, ti});
+    }
     return v;
 }
 
@@ -26,6 +34,7 @@ std::vector<std::size_t> schedule_order(const SweepConfig& cfg, const std::vecto
     const std::vector<CaseSpec> all = enumerate_cases(cfg);
     std::vector<std::size_t> order = pending;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        if (all[a].kind != all[b].kind) return all[a].kind == CaseKind::damping;
         if (all[a].iM != all[b].iM) return all[a].iM > all[b].iM;
         return all[a].ik < all[b].ik;
     });
@@ -46,10 +55,14 @@ SteadyProblem problem_of(const SweepConfig& cfg, const CaseSpec& c) {
 
 std::int32_t status_code(const SteadySolution& s) {
     switch (s.status) {
-    case SolveStatus::converged: return static_cast<std::int32_t>(t::CaseStatus::converged);
-    case SolveStatus::max_cycles: return static_cast<std::int32_t>(t::CaseStatus::max_cycles);
-    case SolveStatus::diverged: return static_cast<std::int32_t>(t::CaseStatus::diverged);
-    case SolveStatus::invalid_input: return static_cast<std::int32_t>(t::CaseStatus::invalid_input);
+    case SolveStatus::converged:
+        return static_cast<std::int32_t>(t::CaseStatus::converged);
+    case SolveStatus::max_cycles:
+        return static_cast<std::int32_t>(t::CaseStatus::max_cycles);
+    case SolveStatus::diverged:
+        return static_cast<std::int32_t>(t::CaseStatus::diverged);
+    case SolveStatus::invalid_input:
+        return static_cast<std::int32_t>(t::CaseStatus::invalid_input);
     }
     return static_cast<std::int32_t>(t::CaseStatus::diverged);
 }
@@ -66,7 +79,49 @@ void fill(CaseRecord& r, const SteadySolution& s) {
 
 } // namespace
 
+namespace {
+
+/// A damping job: C with its numerical-error estimate (damping_fit.hpp).
+CaseRecord run_damping_case(const SweepConfig& cfg, const CaseSpec& spec) {
+    const auto t0 = std::chrono::steady_clock::now();
+    CaseRecord r;
+    r.spec = spec;
+    r.attempts = 1;
+    const DampingSweep& d = cfg.damping;
+    DampingSettings ds;
+    ds.run.steady = problem_of(cfg, spec);
+    if (d.grid > 0) ds.run.steady.grid = d.grid;
+    ds.run.omega = d.omega;
+    ds.run.lift = d.lift;
+    ds.run.t_end = d.t_end;
+    ds.run.dt = d.dt;
+    ds.estimate_error = d.estimate_error;
+    ds.coarse_grid = d.coarse_grid;
+    ds.dt_ratio = d.dt_ratio;
+    ds.flag_fraction = d.flag_fraction;
+    ds.spring_points = d.spring_points;
+    try {
+        const DampingEstimate e = estimate_damping(ds);
+        r.status = e.status;
+        r.C = e.C;
+        r.numerical_error = e.numerical_error;
+        r.time_part = e.time_part;
+        r.space_part = e.space_part;
+        r.fit_rms = e.fit_rms;
+        r.delta_inf = e.base.delta_inf;
+        r.reason = e.reason;
+    } catch (const common::Error& e) { // invalid input of this case (as for the steady cases)
+        r.status = static_cast<std::int32_t>(t::CaseStatus::invalid_input);
+        r.reason = e.what();
+    }
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+} // namespace
+
 CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec) {
+    if (spec.kind == CaseKind::damping) return run_damping_case(cfg, spec);
     const auto t0 = std::chrono::steady_clock::now();
     CaseRecord r;
     r.spec = spec;
@@ -91,11 +146,13 @@ CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec) {
             const SteadySolution s2 = solve_steady(problem_of(cfg, spec), &ns);
             const std::string first = s.reason;
             fill(r, s2);
-            if (!s2.converged) r.reason = "first attempt: " + first + "; retry from M = " +
-                                          common::format_value(nb.M) + ": " + s2.reason;
+            if (!s2.converged)
+                r.reason = "first attempt: " + first + "; retry from M = " + common::format_value(nb.M) +
+                           ": " + s2.reason;
         } else {
-            r.reason = "first attempt: " + s.reason + "; retry impossible: neighbour M = " +
-                       common::format_value(nb.M) + " did not converge either";
+            r.reason = "first attempt: " + s.reason +
+                       "; retry impossible: neighbour M = " + common::format_value(nb.M) +
+                       " did not converge either";
         }
     }
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -104,9 +161,29 @@ CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec) {
 
 common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRecord>& records) {
     common::EhlTable tab(cfg.M, cfg.L, cfg.kappa);
+    if (cfg.damping.enabled) {
+        common::TableDamping d;
+        d.omega = cfg.damping.omega;
+        d.C.assign(tab.size(), 0.0);
+        d.numerical_error.assign(tab.size(), 0.0);
+        d.fit_rms.assign(tab.size(), 0.0);
+        d.status.assign(tab.size(), static_cast<std::int32_t>(t::CaseStatus::not_computed));
+        tab.damping = std::move(d);
+    }
     for (const CaseRecord& r : records) {
-        const std::size_t i = r.spec.index;
-        if (i >= tab.size()) throw common::Error("sweep: case index " + std::to_string(i) + " outside the table");
+        const std::size_t i = r.spec.table_index;
+        if (i >= tab.size())
+            throw common::Error("sweep: case index " + std::to_string(i) + " outside the table");
+        if (r.spec.kind == CaseKind::damping) {
+            if (!tab.damping)
+                throw common::Error("sweep: damping record for case " + std::to_string(i) +
+                                    " but the config has no [damping] section");
+            tab.damping->C[i] = r.C;
+            tab.damping->numerical_error[i] = r.numerical_error;
+            tab.damping->fit_rms[i] = r.fit_rms;
+            tab.damping->status[i] = r.status;
+            continue;
+        }
         tab.status[i] = r.status;
         tab.delta_inf[i] = r.delta_inf;
         tab.hc[i] = r.hc;
@@ -132,7 +209,9 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
     m.sweep_config = cfg.effective_toml;
     for (const CaseRecord& r : records)
         if (r.status != static_cast<std::int32_t>(t::CaseStatus::converged))
-            m.failures += "M = " + common::format_value(r.spec.M) + ", L = " + common::format_value(r.spec.L) +
+            m.failures += std::string(r.spec.kind == CaseKind::damping ? "damping: " : "") +
+                          "M = " + common::format_value(r.spec.M) +
+                          ", L = " + common::format_value(r.spec.L) +
                           ", kappa = " + common::format_value(r.spec.kappa) + ": " +
                           t::to_string(static_cast<t::CaseStatus>(r.status)) + " (" + r.reason + ")\n";
     return tab;

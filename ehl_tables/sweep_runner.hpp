@@ -2,9 +2,8 @@
 /// The MPI-free part of a table sweep: the list of cases, running one case (deterministic first
 /// attempt; one retry from a converged neighbour in M), and assembling the table from case records.
 
-#include "ehl_tables/sweep_config.hpp"
-
 #include "common/ehl_table.hpp"
+#include "ehl_tables/sweep_config.hpp"
 
 #include <cstdint>
 #include <string>
@@ -12,32 +11,47 @@
 
 namespace ehl {
 
-/// One case of the sweep grid.
-struct CaseSpec {
-    std::size_t index = 0;          ///< flat index (kappa, L, M), M fastest
-    std::size_t ik = 0, iL = 0, iM = 0;
-    double M = 0, L = 0, kappa = 0;
+/// What a job computes.
+enum class CaseKind {
+    stiffness = 0, ///< steady solve: /stiffness/*
+    damping = 1,   ///< transient runs with the damping fit and its error estimate: /damping/* (issue 6)
 };
 
-/// Result of one case as journaled.
+/// One job of the sweep: a steady case of the table grid, or a damping case.
+struct CaseSpec {
+    std::size_t index = 0; ///< job index: stiffness cases 0..N-1 (= table index), then damping jobs
+    std::size_t ik = 0, iL = 0, iM = 0;
+    double M = 0, L = 0, kappa = 0;
+    CaseKind kind = CaseKind::stiffness;
+    std::size_t table_index = 0; ///< flat table index (kappa, L, M), M fastest
+};
+
+/// Result of one job as journaled.
 struct CaseRecord {
     CaseSpec spec;
-    std::int32_t status = -1;       ///< common::table::CaseStatus
+    std::int32_t status = -1; ///< common::table::CaseStatus (damping: converged, flagged or a failure)
     double delta_inf = 0, hc = 0, hmin = 0, pmax = 0, residual = 0, wall_s = 0;
-    int attempts = 0;               ///< 1, or 2 with the neighbour retry
-    std::string reason;             ///< why not converged (empty if converged)
+    int attempts = 0;   ///< 1, or 2 with the neighbour retry
+    std::string reason; ///< why not converged (empty if converged)
+    // damping jobs only
+    double C = 0;                         ///< fitted damping of the base run (eq 9) [-]
+    double numerical_error = 0;           ///< estimated numerical part of C [-]
+    double time_part = 0, space_part = 0; ///< its temporal and spatial parts [-]
+    double fit_rms = 0;                   ///< rms misfit of the base fit [-]
 };
 
 /// All cases in table order.
 std::vector<CaseSpec> enumerate_cases(const SweepConfig& cfg);
 
-/// Order in which cases are handed out: largest M first (the slow high-load cases start early, so they
-/// do not stall the end of the sweep), then smaller kappa first.
+/// Order in which cases are handed out: damping jobs first (each costs ~100 steady solves), then largest M
+/// first (the slow high-load cases start early, so they do not stall the end of the sweep), then smaller
+/// kappa first.
 std::vector<std::size_t> schedule_order(const SweepConfig& cfg, const std::vector<std::size_t>& pending);
 
 /// Runs one case. The first attempt starts from scratch (so results do not depend on which rank ran
 /// what); a failed case is retried once from its neighbour in M (solved from scratch, so also
-/// deterministic) when cfg.retry. Never throws for solver failures.
+/// deterministic) when cfg.retry. Never throws for solver failures. A damping job runs
+/// ehl::estimate_damping with the [damping] settings (deterministic too).
 CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec);
 
 /// The table of a sweep from its records (missing cases stay not_computed).

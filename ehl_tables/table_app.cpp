@@ -1,17 +1,15 @@
 #include "ehl_tables/table_app.hpp"
 
-#include "ehl_tables/sweep_mpi.hpp"
-
 #include "common/ehl_fits.hpp"
 #include "common/ehl_table.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
-
-#include <nlohmann/json.hpp>
+#include "ehl_tables/sweep_mpi.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace ehl {
@@ -32,15 +30,18 @@ struct TableCommands::State {
 TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
     State& s = *s_;
     s.sweep_cmd = app.add_subcommand(
-        "sweep", "fill an HDF5 contact table from steady EHL solves over the config's (M, L, kappa) axes; run as "
-                 "`mpirun -n N ehl_tables sweep ...` or alone; finished cases are journaled (<out>.journal/) and "
-                 "--resume continues an interrupted run");
+        "sweep",
+        "fill an HDF5 contact table from steady EHL solves over the config's (M, L, kappa) axes; run as "
+        "`mpirun -n N ehl_tables sweep ...` or alone; finished cases are journaled (<out>.journal/) and "
+        "--resume continues an interrupted run");
     s.sweep_cmd->add_option("config", s.sweep.config, "sweep config (TOML), e.g. configs/sweep_default.toml")
         ->required()
         ->check(CLI::ExistingFile);
-    s.sweep_cmd->add_option("--out", s.sweep.out, "table to write (HDF5), e.g. configs/tables/ehl_default.h5")->required();
+    s.sweep_cmd->add_option("--out", s.sweep.out, "table to write (HDF5), e.g. configs/tables/ehl_default.h5")
+        ->required();
     s.sweep_cmd->add_flag("--resume", s.sweep.resume, "continue an interrupted sweep from its journal");
-    s.sweep_cmd->add_option("--set", s.sweep.overrides, "override a config key: --set solver.grid=65 (repeatable)")
+    s.sweep_cmd
+        ->add_option("--set", s.sweep.overrides, "override a config key: --set solver.grid=65 (repeatable)")
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 
@@ -48,8 +49,9 @@ TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
     s.info_cmd->add_option("table", s.info_path, "table (HDF5)")->required()->check(CLI::ExistingFile);
     s.info_cmd->add_flag("--json", s.info_json, "print as JSON");
 
-    s.fit_cmd = app.add_subcommand("fit", "fit Delta_inf = 1 - p M^q per (kappa, L) and compare with the paper's "
-                                          "corrected fits (eqs 6, 23-26)");
+    s.fit_cmd =
+        app.add_subcommand("fit", "fit Delta_inf = 1 - p M^q per (kappa, L) and compare with the paper's "
+                                  "corrected fits (eqs 6, 23-26)");
     s.fit_cmd->add_option("table", s.fit_path, "table (HDF5)")->required()->check(CLI::ExistingFile);
     s.fit_cmd->add_option("--M-min", s.fit_M_min, "smallest M used in the fits")->capture_default_str();
     s.fit_cmd->add_option("--M-max", s.fit_M_max, "largest M used in the fits")->capture_default_str();
@@ -76,14 +78,25 @@ int run_info(const std::string& path, bool json) {
         j["created"] = tab.meta.created;
         j["git_commit"] = tab.meta.git_commit;
         j["has_damping"] = tab.damping.has_value();
+        if (tab.damping) {
+            std::size_t ok = 0, fl = 0;
+            for (auto st : tab.damping->status) {
+                if (st == static_cast<std::int32_t>(t::CaseStatus::converged)) ++ok;
+                if (st == static_cast<std::int32_t>(t::CaseStatus::flagged)) ++fl;
+            }
+            j["damping"] = {{"omega", tab.damping->omega}, {"converged", ok}, {"flagged", fl}};
+        }
         std::vector<nlohmann::json> fails;
         for (std::size_t ik = 0; ik < nk; ++ik)
             for (std::size_t iL = 0; iL < nL; ++iL)
                 for (std::size_t iM = 0; iM < nM; ++iM) {
                     const std::size_t i = tab.index(ik, iL, iM);
                     if (tab.status[i] != 0)
-                        fails.push_back({{"M", tab.M()[iM]}, {"L", tab.L()[iL]}, {"kappa", tab.kappa()[ik]},
-                                         {"status", t::to_string(static_cast<t::CaseStatus>(tab.status[i]))}});
+                        fails.push_back(
+                            {{"M", tab.M()[iM]},
+                             {"L", tab.L()[iL]},
+                             {"kappa", tab.kappa()[ik]},
+                             {"status", t::to_string(static_cast<t::CaseStatus>(tab.status[i]))}});
                 }
         j["failures"] = fails;
         std::cout << j.dump(2) << "\n";
@@ -91,16 +104,18 @@ int run_info(const std::string& path, bool json) {
     }
     auto axis = [](const std::vector<double>& a) {
         std::ostringstream os;
-        for (std::size_t i = 0; i < a.size(); ++i) os << (i ? ", " : "") << common::format_value(a[i]);
+        for (std::size_t i = 0; i < a.size(); ++i)
+            os << (i ? ", " : "") << common::format_value(a[i]);
         return os.str();
     };
-    std::printf("table %s\n  created %s by ehl_tables %s (commit %s)\n  grid %lld^2, %s + %s, z = %g, p0 = %g Pa, "
-                "alpha_ref = %g 1/Pa\n  domain rule: %s\n",
-                path.c_str(), tab.meta.created.c_str(), tab.meta.program_version.c_str(), tab.meta.git_commit.c_str(),
-                static_cast<long long>(tab.meta.grid), tab.meta.viscosity.c_str(), tab.meta.density.c_str(), tab.meta.z,
-                tab.meta.p0, tab.meta.alpha_ref, tab.meta.domain_rule.c_str());
-    std::printf("  M (%zu): %s\n  L (%zu): %s\n  kappa (%zu): %s\n", nM, axis(tab.M()).c_str(), nL, axis(tab.L()).c_str(),
-                nk, axis(tab.kappa()).c_str());
+    std::printf(
+        "table %s\n  created %s by ehl_tables %s (commit %s)\n  grid %lld^2, %s + %s, z = %g, p0 = %g Pa, "
+        "alpha_ref = %g 1/Pa\n  domain rule: %s\n",
+        path.c_str(), tab.meta.created.c_str(), tab.meta.program_version.c_str(), tab.meta.git_commit.c_str(),
+        static_cast<long long>(tab.meta.grid), tab.meta.viscosity.c_str(), tab.meta.density.c_str(),
+        tab.meta.z, tab.meta.p0, tab.meta.alpha_ref, tab.meta.domain_rule.c_str());
+    std::printf("  M (%zu): %s\n  L (%zu): %s\n  kappa (%zu): %s\n", nM, axis(tab.M()).c_str(), nL,
+                axis(tab.L()).c_str(), nk, axis(tab.kappa()).c_str());
     std::printf("  coverage: %zu of %zu cases converged\n", tab.converged_count(), tab.size());
     common::Table cov({"kappa", "converged", "of", "not_computed", "failed"});
     for (std::size_t ik = 0; ik < nk; ++ik) {
@@ -110,20 +125,59 @@ int run_info(const std::string& path, bool json) {
                 const auto st = tab.status[tab.index(ik, iL, iM)];
                 (st == 0 ? ok : st < 0 ? nc : bad)++;
             }
-        cov.row().add(tab.kappa()[ik]).add(static_cast<double>(ok)).add(static_cast<double>(nL * nM))
-            .add(static_cast<double>(nc)).add(static_cast<double>(bad));
+        cov.row()
+            .add(tab.kappa()[ik])
+            .add(static_cast<double>(ok))
+            .add(static_cast<double>(nL * nM))
+            .add(static_cast<double>(nc))
+            .add(static_cast<double>(bad));
     }
     std::cout << cov.pretty();
     std::printf("  damping section: %s\n", tab.damping ? "yes" : "no");
+    if (tab.damping) {
+        const common::TableDamping& d = *tab.damping;
+        std::printf("  damping at Omega = %g (C with its estimated numerical part; flagged: > the config's "
+                    "fraction)\n",
+                    d.omega);
+        common::Table dc({"kappa", "converged", "flagged", "failed", "not_computed", "max|num/C|_converged"});
+        for (std::size_t ik = 0; ik < nk; ++ik) {
+            std::size_t ok = 0, fl = 0, bad = 0, nc = 0;
+            double worst = 0.0;
+            for (std::size_t iL = 0; iL < nL; ++iL)
+                for (std::size_t iM = 0; iM < nM; ++iM) {
+                    const std::size_t i = tab.index(ik, iL, iM);
+                    const auto st = static_cast<t::CaseStatus>(d.status[i]);
+                    if (st == t::CaseStatus::converged) {
+                        ++ok;
+                        if (d.C[i] > 0.0) worst = std::max(worst, std::fabs(d.numerical_error[i] / d.C[i]));
+                    } else if (st == t::CaseStatus::flagged) {
+                        ++fl;
+                    } else if (st == t::CaseStatus::not_computed) {
+                        ++nc;
+                    } else {
+                        ++bad;
+                    }
+                }
+            dc.row()
+                .add(tab.kappa()[ik])
+                .add(static_cast<double>(ok))
+                .add(static_cast<double>(fl))
+                .add(static_cast<double>(bad))
+                .add(static_cast<double>(nc))
+                .add(worst);
+        }
+        std::cout << dc.pretty();
+    }
     if (!tab.meta.failures.empty()) std::printf("  failures:\n%s", tab.meta.failures.c_str());
     return 0;
 }
 
 int run_fit(const std::string& path, double M_min, double M_max) {
     const common::EhlTable tab = common::EhlTable::read(path);
-    std::printf("table %s: least-squares fits of ln(1 - Delta_inf) = ln p + q ln M for M in [%g, %g]\n", path.c_str(),
-                M_min, M_max);
-    common::Table out({"kappa", "L", "points", "p_table", "q_table", "p_paper", "q_paper", "max|dDelta|_vs_paper"});
+    std::printf("table %s: least-squares fits of ln(1 - Delta_inf) = ln p + q ln M for M in [%g, %g]\n",
+                path.c_str(), M_min, M_max);
+    common::Table out(
+        {"kappa", "L", "points", "p_table", "q_table", "p_paper", "q_paper", "max|dDelta|_vs_paper"});
     for (std::size_t ik = 0; ik < tab.kappa().size(); ++ik) {
         const double kappa = tab.kappa()[ik];
         double worst_kappa = 0.0;
@@ -137,7 +191,10 @@ int run_fit(const std::string& path, double M_min, double M_max) {
                 if (tab.status[i] != 0 || M < M_min || M > M_max) continue;
                 const double d = tab.delta_inf[i];
                 const bool in_fit = L <= common::fit_domain.L_max && kappa >= common::fit_domain.kappa_min;
-                if (in_fit) worst = std::max(worst, std::fabs(d - common::delta_inf_fit(M, L, kappa, common::MRange::power_law).value));
+                if (in_fit)
+                    worst = std::max(
+                        worst,
+                        std::fabs(d - common::delta_inf_fit(M, L, kappa, common::MRange::power_law).value));
                 if (!(d < 1.0)) continue;
                 const double x = std::log(M), y = std::log(1.0 - d);
                 sx += x;
@@ -158,18 +215,20 @@ int run_fit(const std::string& path, double M_min, double M_max) {
                                     (std::fabs(kappa - 1.0) < 1e-9 || std::fabs(kappa - 0.22) < 1e-9 ||
                                      std::fabs(kappa - 0.05) < 1e-9);
             if (have_paper) {
-                const common::PowerLaw pl = std::fabs(kappa - 1.0) < 1e-9   ? common::delta_inf_fit_kappa_1(L)
-                                            : std::fabs(kappa - 0.22) < 1e-9 ? common::delta_inf_fit_kappa_022(L)
-                                                                             : common::delta_inf_fit_kappa_005(L);
+                const common::PowerLaw pl = std::fabs(kappa - 1.0) < 1e-9 ? common::delta_inf_fit_kappa_1(L)
+                                            : std::fabs(kappa - 0.22) < 1e-9
+                                                ? common::delta_inf_fit_kappa_022(L)
+                                                : common::delta_inf_fit_kappa_005(L);
                 r.add(pl.p).add(pl.q);
             } else {
                 r.add("-").add("-");
             }
             r.add(worst);
         }
-        std::printf("kappa = %g: largest |Delta_table - Delta_paper fit| = %.4f (M in [%g, %g]; paper fits ln-kappa "
-                    "interpolated between 1, 0.22, 0.05)\n",
-                    kappa, worst_kappa, M_min, M_max);
+        std::printf(
+            "kappa = %g: largest |Delta_table - Delta_paper fit| = %.4f (M in [%g, %g]; paper fits ln-kappa "
+            "interpolated between 1, 0.22, 0.05)\n",
+            kappa, worst_kappa, M_min, M_max);
     }
     std::cout << out.pretty(4);
     return 0;

@@ -18,3 +18,18 @@ ehlb_add_script_test(Sweep.MpiKillAndResume
   LABELS mpi
   TIMEOUT 600
   SERIAL)
+
+# Transient EHL with the equation of motion, damping fit and its error estimate (issue 6): coarse grids.
+ehlb_add_test(test_ehl_transient
+  SOURCES test_ehl_transient.cpp
+  LIBS ehl
+  LABELS unit)
+ehlb_add_test(test_sweep_damping
+  SOURCES test_sweep_damping.cpp
+  LIBS ehl
+  LABELS unit)
+ehlb_add_script_test(Sweep.DampingKillAndResume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_damping_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/sweep_damping
+  LABELS mpi
+  TIMEOUT 600
+  SERIAL)

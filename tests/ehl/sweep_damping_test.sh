@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Damping section of the sweep (issue 6; CTest label mpi): a tiny table with [damping] computed on 1 rank,
+# then killed (SIGKILL) after its two damping jobs and resumed on 2 MPI ranks; both tables must hold identical
+# stiffness and damping results (C, status, numerical_error, fit_rms). A stiffness-only config must keep the
+# journal fingerprint of earlier versions (the [damping] section is left out of it when disabled).
+# usage: sweep_damping_test.sh <ehl_tables> <workdir>
+set -euo pipefail
+exe="$1"
+work="$2"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+rm -rf "$work"
+mkdir -p "$work"
+cat > "$work/damp.toml" <<'TOML'
+[axes]
+M = [10.0, 20.0]
+L = [2.5]
+kappa = [0.5, 1.0]
+[solver]
+grid = 33
+[damping]
+enabled = true
+kappa = [1.0]
+t_end = 1.0
+TOML
+compare() {
+    /usr/bin/python3 - "$1" "$2" <<'PY'
+import sys, h5py, numpy as np
+a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
+for d in ["/stiffness/delta_inf", "/stiffness/status", "/damping/C", "/damping/status", "/damping/numerical_error",
+          "/damping/fit_rms"]:
+    if not np.array_equal(a[d][()], b[d][()]):
+        sys.exit(f"differs: {d}: {a[d][()]} vs {b[d][()]}")
+if a["/damping"].attrs["omega"] != b["/damping"].attrs["omega"] or a["/stiffness/failures"][()] != b["/stiffness/failures"][()]:
+    sys.exit("differs: omega or failures attribute")
+s = a["/damping/status"][()]
+if not (s[0, 0] == -1).all():
+    sys.exit(f"kappa = 0.5 has no damping jobs, expected status -1: {s[0, 0]}")
+if not (s[1, 0] != -1).all():
+    sys.exit(f"kappa = 1 damping jobs missing: {s[1, 0]}")
+if not ((s[1, 0] == 0) & (a["/damping/C"][()][1, 0] > 0)).any():
+    sys.exit(f"no converged positive damping value: {a['/damping/C'][()]}, status {s}")
+print("identical:", sys.argv[1], sys.argv[2], "damping C", a["/damping/C"][()][1, 0], "status", s[1, 0])
+PY
+}
+echo "== damping sweep, 1 rank"
+"$exe" sweep "$work/damp.toml" --out "$work/one.h5"
+"$exe" info "$work/one.h5"
+echo "== 1 rank killed after 2 jobs (the damping jobs go first), then resumed on 2 ranks"
+set +e
+EHLB_SWEEP_KILL_AFTER=2 "$exe" sweep "$work/damp.toml" --out "$work/res.h5"
+rc=$?
+set -e
+test $rc -ne 0 || { echo "expected the killed run to fail"; exit 1; }
+test ! -e "$work/res.h5" || { echo "a killed run must not leave a table"; exit 1; }
+journaled=$(cat "$work"/res.h5.journal/part-*.jsonl | wc -l)
+echo "journaled after kill: $journaled of 6 jobs"
+test "$journaled" -eq 2 || { echo "expected exactly the 2 damping jobs journaled before the kill"; exit 1; }
+grep -c '"kind":"damping"' "$work"/res.h5.journal/part-*.jsonl | grep -q ':2$\|^2$' || { echo "the journaled jobs are not the damping jobs"; exit 1; }
+mpirun -n 2 "$exe" sweep "$work/damp.toml" --out "$work/res.h5" --resume
+compare "$work/one.h5" "$work/res.h5"
+echo "== a stiffness-only config has no damping section and no [damping] text in its recorded config"
+sed '/^\[damping\]/,$d' "$work/damp.toml" > "$work/stiff.toml"
+"$exe" sweep "$work/stiff.toml" --out "$work/stiff.h5"
+/usr/bin/python3 - "$work/stiff.h5" <<'PY'
+import sys, h5py
+f = h5py.File(sys.argv[1], "r")
+if "/damping" in f:
+    sys.exit("stiffness-only table has a damping group")
+cfg = f.attrs["sweep_config"]
+cfg = cfg.decode() if isinstance(cfg, bytes) else cfg
+if "[damping]" in cfg:
+    sys.exit("stiffness-only config text records [damping]")
+print("stiffness-only table: no damping section, config text without [damping]")
+PY
+echo "sweep_damping_test: passed"

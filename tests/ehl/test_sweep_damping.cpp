@@ -1,0 +1,186 @@
+// The damping section of the table sweep (issue 6): [damping] config keys, damping jobs, their journal
+// records and the /damping/* part of the assembled table. (The transient runs themselves:
+// test_ehl_transient.)
+#include "common/contact_law.hpp"
+#include "common/error.hpp"
+#include "common/table_interpolator.hpp"
+#include "common/table_schema.hpp"
+#include "ehl_tables/sweep_config.hpp"
+#include "ehl_tables/sweep_journal.hpp"
+#include "ehl_tables/sweep_runner.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <gtest/gtest.h>
+
+using namespace ehl;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string axes =
+    "[axes]\nM = [10.0, 20.0, 40.0]\nL = [2.5, 10.0]\nkappa = [0.5, 1.0]\n[solver]\ngrid = 33\n";
+
+std::string error_of(const std::string& text) {
+    try {
+        parse_sweep_config(text, "sweep.toml");
+    } catch (const common::Error& e) {
+        return e.what();
+    }
+    return "";
+}
+} // namespace
+
+TEST(SweepDamping, DisabledSectionKeepsTheStiffnessOnlyConfig) {
+    const SweepConfig c = parse_sweep_config(axes, "s");
+    EXPECT_FALSE(c.damping.enabled);
+    EXPECT_EQ(c.cases(), c.stiffness_cases());
+    EXPECT_EQ(c.effective_toml.find("[damping]"), std::string::npos);
+    // keys given with enabled = false change nothing, not even the fingerprint
+    const SweepConfig d = parse_sweep_config(axes + "[damping]\nenabled = false\nomega = 2.5\n", "s");
+    EXPECT_EQ(sweep_fingerprint(c), sweep_fingerprint(d));
+    EXPECT_EQ(c.effective_toml.back(), '\n');
+}
+
+TEST(SweepDamping, JobsAndErrors) {
+    const SweepConfig c = parse_sweep_config(
+        axes + "[damping]\nenabled = true\nkappa = [1.0]\nM_max = 20.0\nomega = 2.5\n", "s");
+    ASSERT_TRUE(c.damping.enabled);
+    EXPECT_DOUBLE_EQ(c.damping.omega, 2.5);
+    ASSERT_EQ(c.damping_cases.size(), 4u); // kappa = 1: 2 L x M in {10, 20}
+    EXPECT_EQ(c.cases(), 12u + 4u);
+    EXPECT_NE(c.effective_toml.find("[damping]"), std::string::npos);
+    EXPECT_NE(sweep_fingerprint(c), sweep_fingerprint(parse_sweep_config(axes, "s")));
+    const auto jobs = enumerate_cases(c);
+    ASSERT_EQ(jobs.size(), 16u);
+    for (std::size_t i = 0; i < 12; ++i) {
+        EXPECT_EQ(jobs[i].kind, CaseKind::stiffness);
+        EXPECT_EQ(jobs[i].table_index, i);
+    }
+    const CaseSpec& j = jobs[13]; // second damping job: kappa = 1, L = 2.5, M = 20
+    EXPECT_EQ(j.kind, CaseKind::damping);
+    EXPECT_EQ(j.index, 13u);
+    EXPECT_EQ(j.ik, 1u);
+    EXPECT_EQ(j.iL, 0u);
+    EXPECT_EQ(j.iM, 1u);
+    EXPECT_DOUBLE_EQ(j.M, 20.0);
+    EXPECT_DOUBLE_EQ(j.kappa, 1.0);
+    EXPECT_EQ(j.table_index, (1u * 2u + 0u) * 3u + 1u);
+    std::vector<std::size_t> all(16);
+    for (std::size_t i = 0; i < 16; ++i)
+        all[i] = i;
+    const auto order = schedule_order(c, all);
+    for (std::size_t k = 0; k < 4; ++k)
+        EXPECT_EQ(jobs[order[k]].kind, CaseKind::damping) << k;
+
+    const std::string on = axes + "[damping]\nenabled = true\n";
+    EXPECT_NE(error_of(on + "kappa = [0.22]\n").find("damping.kappa"), std::string::npos);
+    EXPECT_NE(error_of(on + "coarse_grid = 33\n").find("damping.coarse_grid"), std::string::npos);
+    EXPECT_NE(error_of(on + "grid = 100\n").find("damping.grid"), std::string::npos);
+    EXPECT_NE(error_of(on + "M_min = 100.0\n").find("damping.enabled"), std::string::npos);
+    EXPECT_NE(error_of(on + "omega = -1.0\n").find("damping.omega"), std::string::npos);
+    EXPECT_NE(error_of(on + "dt_ratio = 1.5\n").find("damping.dt_ratio"), std::string::npos);
+    EXPECT_NE(error_of(on + "omgea = 2.0\n").find("unknown key 'damping.omgea'"), std::string::npos);
+}
+
+TEST(SweepDamping, JournalRecordsRoundTripAndAssemble) {
+    const SweepConfig c = parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [1.0]\n", "s");
+    const auto jobs = enumerate_cases(c);
+    CaseRecord r;
+    r.spec = jobs[12 + 2]; // kappa = 1, L = 2.5, M = 40
+    r.status = static_cast<std::int32_t>(common::table::CaseStatus::flagged);
+    r.C = 0.1 + 0.2;
+    r.numerical_error = 1.0 / 3.0;
+    r.time_part = 1e-4 / 3.0;
+    r.space_part = -2.0 / 7.0;
+    r.fit_rms = 1.0 / 9.0;
+    r.reason = "estimated numerical part exceeds 20 %";
+    r.attempts = 1;
+    CaseRecord b;
+    ASSERT_TRUE(from_json_line(to_json_line(r), b));
+    EXPECT_EQ(b.spec.kind, CaseKind::damping);
+    EXPECT_EQ(b.spec.index, r.spec.index);
+    EXPECT_EQ(b.spec.table_index, r.spec.table_index);
+    EXPECT_EQ(b.C, r.C);
+    EXPECT_EQ(b.numerical_error, r.numerical_error);
+    EXPECT_EQ(b.time_part, r.time_part);
+    EXPECT_EQ(b.space_part, r.space_part);
+    EXPECT_EQ(b.fit_rms, r.fit_rms);
+    EXPECT_EQ(b.reason, r.reason);
+    // a stiffness line has no damping keys (the format of earlier journals) and reads back as stiffness
+    CaseRecord s;
+    s.spec = jobs[3];
+    s.status = 0;
+    s.delta_inf = 0.5;
+    const std::string line = to_json_line(s);
+    EXPECT_EQ(line.find("kind"), std::string::npos);
+    CaseRecord sb;
+    ASSERT_TRUE(from_json_line(line, sb));
+    EXPECT_EQ(sb.spec.kind, CaseKind::stiffness);
+    EXPECT_EQ(sb.spec.table_index, 3u);
+    // an unknown kind is not a record
+    std::string bad = to_json_line(r);
+    bad.replace(bad.find("\"damping\""), 9, "\"dampinx\"");
+    EXPECT_FALSE(from_json_line(bad, sb));
+
+    const common::EhlTable t = assemble_table(c, {s, r});
+    ASSERT_TRUE(t.damping.has_value());
+    EXPECT_DOUBLE_EQ(t.damping->omega, c.damping.omega);
+    const std::size_t i = r.spec.table_index;
+    EXPECT_EQ(t.damping->C[i], r.C);
+    EXPECT_EQ(t.damping->numerical_error[i], r.numerical_error);
+    EXPECT_EQ(t.damping->fit_rms[i], r.fit_rms);
+    EXPECT_EQ(t.damping->status[i], r.status);
+    EXPECT_EQ(t.damping->status[0], -1);
+    EXPECT_EQ(t.status[3], 0);
+    EXPECT_EQ(t.status[i], -1); // the stiffness case of that entry was not in the records
+    EXPECT_NE(t.meta.failures.find("damping: M = 40"), std::string::npos);
+    // write and read back through the schema
+    const fs::path dir = fs::temp_directory_path() / "ehlb_test_sweep_damping";
+    fs::create_directories(dir);
+    t.write(dir / "t.h5");
+    const common::EhlTable u = common::EhlTable::read(dir / "t.h5");
+    ASSERT_TRUE(u.damping.has_value());
+    EXPECT_EQ(u.damping->C[i], r.C);
+    EXPECT_EQ(u.damping->status[i], r.status);
+    fs::remove_all(dir);
+}
+
+TEST(SweepDamping, TableFieldUsesOnlyValidDampingValues) {
+    // the bearing side interpolates /damping/C where status == 0 (table_contact_law.hpp) and falls back to
+    // eq 11 elsewhere: a damping section computed for kappa = 1 only must cover kappa = 1 and nothing else,
+    // and a flagged value must not be used
+    const SweepConfig c = parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [1.0]\n", "s");
+    std::vector<CaseRecord> recs;
+    for (const CaseSpec& j : enumerate_cases(c)) {
+        CaseRecord r;
+        r.spec = j;
+        r.status = 0;
+        r.delta_inf = 0.5;
+        r.hc = r.hmin = 0.1;
+        r.pmax = 1.0;
+        if (j.kind == CaseKind::damping) {
+            r.C = 0.98 * std::pow(j.M, -0.83 - j.L / 125.0);
+            r.numerical_error = 0.01 * r.C;
+            if (j.iM == 1 && j.iL == 1) {
+                r.status = static_cast<std::int32_t>(common::table::CaseStatus::flagged);
+                r.C *= 10.0; // a flagged value that would show if it were used
+            }
+        }
+        recs.push_back(r);
+    }
+    const common::EhlTable t = assemble_table(c, recs);
+    const common::TableField C(t, t.damping->C, t.damping->status, common::TableField::Kind::power,
+                               "damping C");
+    EXPECT_TRUE(C.covers(20.0, 2.5, 1.0));
+    EXPECT_NEAR(C.evaluate(20.0, 2.5, 1.0).value, 0.98 * std::pow(20.0, -0.83 - 2.5 / 125.0), 1e-12);
+    EXPECT_TRUE(C.covers(15.0, 2.5, 1.0));
+    EXPECT_FALSE(C.covers(20.0, 2.5, 0.5));  // not computed
+    EXPECT_FALSE(C.covers(20.0, 2.5, 0.75)); // stencil needs kappa = 0.5
+    // the flagged interior node M = 20 of the L = 10 line is bridged by its valid neighbours (a single gap,
+    // marked contact_flag_table_gap); its own value is never used: the power law through M = 10, 40 is exact
+    ASSERT_TRUE(C.covers(20.0, 10.0, 1.0));
+    const common::TableSample g = C.evaluate(20.0, 10.0, 1.0);
+    EXPECT_NEAR(g.value, 0.98 * std::pow(20.0, -0.83 - 10.0 / 125.0), 1e-9);
+    EXPECT_NE(g.flags & common::contact_flag_table_gap, 0u);
+    EXPECT_EQ(C.evaluate(20.0, 2.5, 1.0).flags & common::contact_flag_table_gap, 0u);
+}
