@@ -20,11 +20,20 @@ add_library(bearing
   ring_mesh.cpp
   subspace_eigen.cpp
   ring_fe.cpp
-  cms.cpp)
+  cms.cpp
+  # transient dynamics (issue 7): tabulated contact laws, Newmark + modified Newton-Raphson, random
+  # excitation, Welch FRFs, modal damping, the transient analysis and command
+  contact_interpolant.cpp
+  newmark.cpp
+  excitation.cpp
+  frf.cpp
+  modal_damping.cpp
+  transient_analysis.cpp
+  transient_app.cpp)
 target_include_directories(bearing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bearing
   PUBLIC common Eigen3::Eigen ehlb::options
-  PRIVATE ehlb_hdf5 CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE ehlb_hdf5 CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FFTW3)
 
 add_executable(bearing_sim main.cpp)
 target_link_libraries(bearing_sim PRIVATE bearing ehlb::options)

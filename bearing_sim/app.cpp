@@ -4,20 +4,22 @@
 #include "bearing_sim/bearing_config.hpp"
 #include "bearing_sim/contact_analysis.hpp"
 #include "bearing_sim/results_io.hpp"
+#include "bearing_sim/transient_app.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/version.hpp"
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
+#include <functional>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
+#include <unistd.h>
 
 namespace bearing {
 
@@ -37,14 +39,18 @@ void add_common(CLI::App* sub, CommonOptions& o) {
     sub->add_option("config", o.config, "bearing config file (TOML), e.g. configs/6202.toml")
         ->required()
         ->check(CLI::ExistingFile);
-    sub->add_option("--set", o.overrides, "override a config key: --set operating.axial_load=100 (repeatable)")
+    sub->add_option("--set", o.overrides,
+                    "override a config key: --set operating.axial_load=100 (repeatable)")
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     sub->add_option("--out", o.out, "output directory (default: output.directory of the config)");
-    sub->add_flag("--json", o.json, "print the result as one JSON object on stdout (progress goes to stderr)");
+    sub->add_flag("--json", o.json,
+                  "print the result as one JSON object on stdout (progress goes to stderr)");
 }
 
-double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+double deg(double rad) {
+    return rad * 180.0 / std::numbers::pi;
+}
 
 int run_contact(const CommonOptions& o) {
     const BearingConfig cfg = load_bearing_config(o.config, o.overrides);
@@ -54,19 +60,41 @@ int run_contact(const CommonOptions& o) {
     log << "case " << cfg.name << ": Z = " << cfg.geometry.balls << ", D = " << cfg.geometry.ball_diameter
         << " m, d_m = " << cfg.geometry.pitch_diameter << " m, P_d = " << cfg.geometry.radial_clearance
         << " m, F_a = " << cfg.operating.axial_load << " N, eta0 = " << cfg.lubricant.eta0
-        << " Pa s, alpha = " << cfg.lubricant.alpha << " 1/Pa (EHL: paper's corrected fits, eq 11 damping)\n";
+        << " Pa s, alpha = " << cfg.lubricant.alpha << " 1/Pa (EHL law: "
+        << (cfg.contact.model == ContactModel::ehl_table ? "table " + cfg.contact.table_path
+                                                         : std::string("paper's corrected fits"))
+        << ")\n";
 
     const ContactAnalysis a = run_contact_analysis(cfg);
     const common::Table st = static_table(a);
     const common::Table sp = speed_table(a);
 
+    common::Table curve({"speed_rpm", "approach_m", "force_ehl_N", "stiffness_ehl_N_per_m", "force_dry_N",
+                         "stiffness_dry_N_per_m", "L"});
+    for (double rpm : {1000.0, 6000.0, cfg.sweep.max_rpm}) {
+        if (rpm <= 0.0) continue;
+        for (const auto& p : stiffness_curve(cfg, a.dry.contact_angle, a.dry.ball_load, rpm, 61))
+            curve.row()
+                .add(p.speed_rpm)
+                .add(p.approach)
+                .add(p.force_ehl)
+                .add(p.stiffness_ehl)
+                .add(p.force_dry)
+                .add(p.stiffness_dry)
+                .add(p.L);
+    }
     common::ensure_output_directory(out);
-    const std::string header = provenance(cfg, "contact") + "\nrigid rings, pure axial load, Harris equilibrium";
+    const std::string header =
+        provenance(cfg, "contact") + "\nrigid rings, pure axial load, Harris equilibrium";
+    common::write_text_atomic(
+        out / "contact_stiffness.csv",
+        curve.csv(header + "\ninner contact stiffness vs approach (Figure 5), EHL and dry"));
     common::write_text_atomic(out / "contact_static.csv", st.csv(header));
     common::write_text_atomic(out / "contact_speed.csv",
-                              sp.csv(header + "\nper speed: EHL quantities at the dry-equilibrium ball load and "
-                                              "contact angle; alpha_ehl, Q_ehl: rigid-ring equilibrium with EHL "
-                                              "contacts"));
+                              sp.csv(header +
+                                     "\nper speed: EHL quantities at the dry-equilibrium ball load and "
+                                     "contact angle; alpha_ehl, Q_ehl: rigid-ring equilibrium with EHL "
+                                     "contacts"));
     write_effective_config(out, cfg, "contact");
 
     if (o.json) {
@@ -108,15 +136,16 @@ int run_contact(const CommonOptions& o) {
     } else {
         std::cout << "\nDry rigid-ring equilibrium: contact angle " << deg(a.dry.contact_angle)
                   << " deg (free " << deg(a.dry.free_angle) << " deg), ball load " << a.dry.ball_load
-                  << " N, axial shift " << a.dry.axial_shift << " m, axial stiffness " << a.dry.axial_stiffness
-                  << " N/m\n\n"
+                  << " N, axial shift " << a.dry.axial_shift << " m, axial stiffness "
+                  << a.dry.axial_stiffness << " N/m\n\n"
                   << st.pretty() << "\nLubricated contacts over speed (paper's fits):\n"
                   << sp.pretty(4);
         if (!a.skipped_speeds.empty())
             std::cout << "(speed 0 rpm: no entrainment, the contacts are dry - see the static table)\n";
     }
     log << "wrote " << (out / "contact_static.csv").string() << ", " << (out / "contact_speed.csv").string()
-        << ", " << (out / "effective_config.toml").string() << "\n";
+        << ", " << (out / "contact_stiffness.csv").string() << ", "
+        << (out / "effective_config.toml").string() << "\n";
     return 0;
 }
 
@@ -124,12 +153,14 @@ fs::path output_dir(const CommonOptions& o, const BearingConfig& cfg) {
     return o.out.empty() ? fs::path(cfg.output_directory) : fs::path(o.out);
 }
 
-void echo_run(std::ostream& log, const BearingConfig& cfg, const std::string& command, const OuterRing& ring) {
+void echo_run(std::ostream& log, const BearingConfig& cfg, const std::string& command,
+              const OuterRing& ring) {
     log << provenance(cfg, command) << "\n"
         << "case " << cfg.name << ": contact " << to_string(cfg.contact.model) << ", damping "
-        << to_string(cfg.contact.damping) << ", F_a = " << cfg.operating.axial_load << " N, F_r = "
-        << cfg.operating.radial_load << " N, speed " << cfg.operating.shaft_speed_rpm << " rpm, centrifugal "
-        << (cfg.operating.centrifugal ? "on" : "off") << ", ring " << ring.description() << "\n";
+        << to_string(cfg.contact.damping) << ", F_a = " << cfg.operating.axial_load
+        << " N, F_r = " << cfg.operating.radial_load << " N, speed " << cfg.operating.shaft_speed_rpm
+        << " rpm, centrifugal " << (cfg.operating.centrifugal ? "on" : "off") << ", ring "
+        << ring.description() << "\n";
 }
 
 nlohmann::json static_json(const BearingModel& model, const StaticResult& s) {
@@ -154,7 +185,9 @@ nlohmann::json modes_json(const BearingModel& model, const std::vector<BearingMo
     j["speed_rpm"] = model.speed_rpm();
     j["modes"] = nlohmann::json::array();
     for (const auto& m : modes)
-        j["modes"].push_back({{"f_hz", m.f_hz}, {"label", m.label}, {"harmonic", m.harmonic},
+        j["modes"].push_back({{"f_hz", m.f_hz},
+                              {"label", m.label},
+                              {"harmonic", m.harmonic},
                               {"ball_energy_fraction", m.ball_fraction}});
     return j;
 }
@@ -186,7 +219,12 @@ void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool r
     for (const auto& m : modes) {
         ++k;
         if (ring_only && m.label == "ball") continue;
-        t.row().add(static_cast<double>(k)).add(m.f_hz).add(m.label).add(static_cast<double>(m.harmonic)).add(m.ball_fraction);
+        t.row()
+            .add(static_cast<double>(k))
+            .add(m.f_hz)
+            .add(m.label)
+            .add(static_cast<double>(m.harmonic))
+            .add(m.ball_fraction);
     }
     os << t.pretty(5);
 }
@@ -198,8 +236,8 @@ std::function<void(int, int)> progress_printer(const std::string& what) {
     return [=](int done, int total) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double eta = done > 0 ? el / done * (total - done) : 0.0;
-        std::fprintf(stderr, "%s%s %d/%d, %.1f s elapsed, ETA %.1f s%s", tty ? "\r" : "", what.c_str(), done, total,
-                     el, eta, tty && done < total ? "" : "\n");
+        std::fprintf(stderr, "%s%s %d/%d, %.1f s elapsed, ETA %.1f s%s", tty ? "\r" : "", what.c_str(), done,
+                     total, el, eta, tty && done < total ? "" : "\n");
         std::fflush(stderr);
     };
 }
@@ -210,15 +248,18 @@ int run_analysis(const CommonOptions& o, Task task) {
     const BearingConfig cfg = load_bearing_config(o.config, o.overrides);
     const fs::path out = output_dir(o, cfg);
     std::ostream& log = o.json ? std::cerr : std::cout;
-    common::ensure_output_directory(out);
     const auto t0 = std::chrono::steady_clock::now();
     const std::shared_ptr<const OuterRing> ring = build_outer_ring(cfg);
     const double t_ring = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const std::string name = task == Task::statics ? "static" : task == Task::modes ? "modes" : task == Task::sweep ? "sweep" : "run";
+    const std::string name = task == Task::statics ? "static"
+                             : task == Task::modes ? "modes"
+                             : task == Task::sweep ? "sweep"
+                                                   : "run";
     echo_run(log, cfg, name, *ring);
     log << "outer ring built in " << t_ring << " s\n";
 
-    const bool do_static = task == Task::statics || task == Task::modes || (task == Task::run && (cfg.analysis.statics || cfg.analysis.modes));
+    const bool do_static = task == Task::statics || task == Task::modes ||
+                           (task == Task::run && (cfg.analysis.statics || cfg.analysis.modes));
     const bool do_modes = task == Task::modes || (task == Task::run && cfg.analysis.modes);
     const bool do_sweep = task == Task::sweep || (task == Task::run && cfg.analysis.sweep);
     nlohmann::json j;
@@ -227,16 +268,21 @@ int run_analysis(const CommonOptions& o, Task task) {
     j["commit"] = common::git_commit();
     j["config"] = cfg.raw.source();
     j["ring"] = ring->description();
-    write_effective_config(out, cfg, name);
+    // Everything is computed before the first file is written: a failed analysis leaves no output.
+    std::vector<std::function<void()>> writes{[&] { write_effective_config(out, cfg, name); }};
+    std::optional<BearingModel> model_store;
+    std::optional<StaticResult> static_store;
+    std::vector<BearingMode> modes_store;
+    std::optional<SweepResult> sweep_store;
     if (do_static) {
-        BearingModel model(cfg, ring);
-        const StaticResult s = run_static(model);
-        write_static(out, cfg, model, s);
+        BearingModel& model = model_store.emplace(cfg, ring);
+        const StaticResult& s = static_store.emplace(run_static(model));
+        writes.push_back([&] { write_static(out, cfg, *model_store, *static_store); });
         if (!o.json) print_static(std::cout, s);
         j["static"] = static_json(model, s);
         if (do_modes) {
-            const auto modes = solve_modes(model, s.x, cfg.analysis.max_frequency_hz);
-            write_modes(out, cfg, model, modes);
+            const auto& modes = modes_store = solve_modes(model, s.x, cfg.analysis.max_frequency_hz);
+            writes.push_back([&] { write_modes(out, cfg, *model_store, modes_store); });
             if (!o.json) {
                 std::cout << "\nnatural frequencies below " << cfg.analysis.max_frequency_hz
                           << " Hz (ball modes omitted; all in modes.csv):\n";
@@ -248,14 +294,18 @@ int run_analysis(const CommonOptions& o, Task task) {
         }
     }
     if (do_sweep) {
-        const SweepResult sw = run_speed_sweep(cfg, ring, progress_printer("speed sweep"));
-        write_sweep(out, cfg, sw);
+        const SweepResult& sw =
+            sweep_store.emplace(run_speed_sweep(cfg, ring, progress_printer("speed sweep")));
+        writes.push_back([&] { write_sweep(out, cfg, *sweep_store); });
         double total = 0.0;
-        for (const auto& p : sw.points) total += p.wall_s;
+        for (const auto& p : sw.points)
+            total += p.wall_s;
         if (!o.json) {
-            std::cout << "\nspeed sweep: " << sw.points.size() << " speeds in " << total << " s; lubricated/dry ratios:\n";
+            std::cout << "\nspeed sweep: " << sw.points.size() << " speeds in " << total
+                      << " s; lubricated/dry ratios:\n";
             std::vector<std::string> cols{"speed_rpm", "alpha_in_deg", "alpha_out_deg", "Q_in_N"};
-            for (const auto& k : sw.keys) cols.push_back(k);
+            for (const auto& k : sw.keys)
+                cols.push_back(k);
             common::Table r(cols);
             for (const auto& p : sw.points) {
                 r.row().add(p.speed_rpm).add(deg(p.alpha_inner)).add(deg(p.alpha_outer)).add(p.force_inner);
@@ -276,6 +326,9 @@ int run_analysis(const CommonOptions& o, Task task) {
                                             {"load_inner_nocf_N", p.force_inner_nocf}});
         j["sweep"]["wall_s"] = total;
     }
+    common::ensure_output_directory(out);
+    for (const auto& w : writes)
+        w();
     if (o.json) std::cout << j.dump(2) << "\n";
     log << "results in " << out.string() << "\n";
     return 0;
@@ -286,7 +339,8 @@ int run_analysis(const CommonOptions& o, Task task) {
 int run_bearing_sim(int argc, char** argv) {
     CLI::App app{"bearing_sim: lubricated ball-bearing dynamics (Wijnant, Wensing & van Nijen 1999).\n"
                  "Reads a TOML bearing config; see configs/6202.toml and `bearing_sim keys`."};
-    app.set_version_flag("--version", std::string(common::program_version()) + " (" + common::git_commit() + ")");
+    app.set_version_flag("--version",
+                         std::string(common::program_version()) + " (" + common::git_commit() + ")");
     app.require_subcommand(1);
 
     CommonOptions contact_opts;
@@ -296,19 +350,31 @@ int run_bearing_sim(int argc, char** argv) {
     add_common(contact, contact_opts);
 
     CommonOptions static_opts, modes_opts, sweep_opts, run_opts;
-    CLI::App* stat = app.add_subcommand("static", "static equilibrium under the operating loads: contact angles, "
-                                                  "ball loads, approaches, axial stiffness (static.csv, static.h5)");
+    CLI::App* stat =
+        app.add_subcommand("static", "static equilibrium under the operating loads: contact angles, "
+                                     "ball loads, approaches, axial stiffness (static.csv, static.h5)");
     add_common(stat, static_opts);
-    CLI::App* modes = app.add_subcommand("modes", "equilibrium plus undamped eigenfrequencies with mode labels at "
-                                                  "operating.shaft_speed (modes.csv, modes.h5)");
+    CLI::App* modes =
+        app.add_subcommand("modes", "equilibrium plus undamped eigenfrequencies with mode labels at "
+                                    "operating.shaft_speed (modes.csv, modes.h5)");
     add_common(modes, modes_opts);
-    CLI::App* sweep = app.add_subcommand("sweep", "speed sweep: eigenfrequencies lubricated over dry, contact angles "
-                                                  "and loads with and without centrifugal force (sweep.csv, sweep.h5)");
+    CLI::App* sweep =
+        app.add_subcommand("sweep", "speed sweep: eigenfrequencies lubricated over dry, contact angles "
+                                    "and loads with and without centrifugal force (sweep.csv, sweep.h5)");
     add_common(sweep, sweep_opts);
-    CLI::App* run = app.add_subcommand("run", "what the config's [analysis] section asks (static, modes, sweep)");
+    CLI::App* run =
+        app.add_subcommand("run", "what the config's [analysis] section asks (static, modes, sweep)");
     add_common(run, run_opts);
 
-    CLI::App* keys = app.add_subcommand("keys", "list every config key with type, unit, default, range and doc");
+    CommonOptions transient_opts;
+    CLI::App* transient = app.add_subcommand(
+        "transient",
+        "Newmark simulation under a random force, Welch mobilities and modal damping (real part eq 22, "
+        "half-power, complex eigenvalues) (transient.h5, modal_damping.csv, mobility.csv)");
+    add_common(transient, transient_opts);
+
+    CLI::App* keys =
+        app.add_subcommand("keys", "list every config key with type, unit, default, range and doc");
 
     try {
         app.parse(argc, argv);
@@ -320,6 +386,9 @@ int run_bearing_sim(int argc, char** argv) {
     if (*modes) return run_analysis(modes_opts, Task::modes);
     if (*sweep) return run_analysis(sweep_opts, Task::sweep);
     if (*run) return run_analysis(run_opts, Task::run);
+    if (*transient)
+        return run_transient_command(transient_opts.config, transient_opts.overrides, transient_opts.out,
+                                     transient_opts.json);
     if (*keys) {
         std::cout << "bearing_sim config keys:\n" << bearing_schema().describe();
         return 0;

@@ -16,7 +16,8 @@ double BearingGeometry::free_contact_angle() const {
 std::vector<double> SpeedSweep::speeds() const {
     std::vector<double> s;
     if (points == 1) return {min_rpm};
-    for (int i = 0; i < points; ++i) s.push_back(min_rpm + (max_rpm - min_rpm) * i / (points - 1));
+    for (int i = 0; i < points; ++i)
+        s.push_back(min_rpm + (max_rpm - min_rpm) * i / (points - 1));
     return s;
 }
 
@@ -29,17 +30,17 @@ const common::ConfigSchema& bearing_schema() {
         s.integer("geometry.balls", std::nullopt, "number of balls Z", 3, 100);
         s.real("geometry.ball_diameter", std::nullopt, "m", "ball diameter D", 0.0, 1.0, true);
         s.real("geometry.pitch_diameter", std::nullopt, "m", "pitch diameter d_m", 0.0, 10.0, true);
-        s.real("geometry.inner_conformity", std::nullopt, "", "inner groove radius / ball diameter f_i (> 0.5)",
-               0.5, 1.0, true);
-        s.real("geometry.outer_conformity", std::nullopt, "", "outer groove radius / ball diameter f_o (> 0.5)",
-               0.5, 1.0, true);
+        s.real("geometry.inner_conformity", std::nullopt, "",
+               "inner groove radius / ball diameter f_i (> 0.5)", 0.5, 1.0, true);
+        s.real("geometry.outer_conformity", std::nullopt, "",
+               "outer groove radius / ball diameter f_o (> 0.5)", 0.5, 1.0, true);
         s.real("geometry.radial_clearance", std::nullopt, "m",
                "radial internal clearance P_d (total radial play, = diametral clearance)", 0.0, 1e-3, true);
         s.real("geometry.bore", std::nullopt, "m", "inner-ring bore diameter", 0.0, 10.0, true);
         s.real("geometry.outer_diameter", std::nullopt, "m", "outer-ring outside diameter", 0.0, 10.0, true);
         s.real("geometry.width", std::nullopt, "m", "ring width", 0.0, 10.0, true);
-        s.real("geometry.outer_shoulder_diameter", std::nullopt, "m", "outer-ring land (shoulder) diameter", 0.0,
-               10.0, true);
+        s.real("geometry.outer_shoulder_diameter", std::nullopt, "m", "outer-ring land (shoulder) diameter",
+               0.0, 10.0, true);
 
         s.real("materials.ball_youngs_modulus", 206e9, "Pa", "ball Young's modulus", 0.0, inf, true);
         s.real("materials.ball_poisson", 0.3, "", "ball Poisson ratio", 0.0, 0.5);
@@ -53,11 +54,13 @@ const common::ConfigSchema& bearing_schema() {
         s.string("lubricant.viscosity", "roelands", "viscosity-pressure law", {"roelands", "barus"});
         s.string("lubricant.density", "dowson-higginson", "density-pressure law",
                  {"dowson-higginson", "incompressible"});
-        s.real("lubricant.z", common::roelands_z_default, "", "Roelands pressure-viscosity index z", 0.0, 2.0, true);
-        s.real("lubricant.p0", common::roelands_p0_default, "Pa", "Roelands reference pressure p0", 0.0, inf, true);
+        s.real("lubricant.z", common::roelands_z_default, "", "Roelands pressure-viscosity index z", 0.0, 2.0,
+               true);
+        s.real("lubricant.p0", common::roelands_p0_default, "Pa", "Roelands reference pressure p0", 0.0, inf,
+               true);
 
-        s.real("operating.shaft_speed", 0.0, "rpm", "inner-ring (shaft) speed; the outer ring does not rotate", 0.0,
-               1e5);
+        s.real("operating.shaft_speed", 0.0, "rpm",
+               "inner-ring (shaft) speed; the outer ring does not rotate", 0.0, 1e5);
         s.real("operating.axial_load", std::nullopt, "N", "axial load F_z on the outer ring", 0.0, 1e6, true);
         s.real("operating.radial_load", 0.0, "N", "radial load F_x on the outer ring", 0.0, 1e6);
         s.boolean("operating.centrifugal", true, "include the centrifugal force of the balls");
@@ -67,10 +70,11 @@ const common::ConfigSchema& bearing_schema() {
                  {"dry", "ehl-fit", "ehl-table"});
         s.string("contact.table", "", "path of the ehl_tables HDF5 table (contact.model = ehl-table)");
         s.string("contact.damping", "eq11",
-                 "contact damping: none, eq11 (paper's fit), table (from the table), fixed (contact.damping_value)",
+                 "contact damping: none, eq11 (paper's fit), table (from the table), fixed "
+                 "(contact.damping_value)",
                  {"none", "eq11", "table", "fixed"});
-        s.real("contact.damping_value", 100.0, "N s/m", "viscous damping per contact for contact.damping = fixed",
-               0.0, 1e7);
+        s.real("contact.damping_value", 100.0, "N s/m",
+               "viscous damping per contact for contact.damping = fixed", 0.0, 1e7);
 
         s.real("sweep.speed_min", 0.0, "rpm", "lowest shaft speed of speed sweeps", 0.0, 1e5);
         s.real("sweep.speed_max", 12000.0, "rpm", "highest shaft speed of speed sweeps", 0.0, 1e5);
@@ -81,14 +85,15 @@ const common::ConfigSchema& bearing_schema() {
         s.integer("ring.radial_elements", 4, "Q9 elements through the ring wall", 1, 64);
         s.integer("ring.groove_elements", 8, "Q9 elements across the raceway arc", 1, 128);
         s.integer("ring.land_elements", 5, "Q9 elements along each shoulder", 1, 64);
-        s.real("ring.land_grading", 1.5, "", "element length ratio side face / groove edge on the shoulders", 0.0,
-               100.0, true);
-        s.integer("cms.n_fourier", 8, "circumferential harmonics 0..N_f of the raceway interface functions (eqs 17-18)",
-                  1, 64);
+        s.real("ring.land_grading", 1.5, "", "element length ratio side face / groove edge on the shoulders",
+               0.0, 100.0, true);
+        s.integer("cms.n_fourier", 8,
+                  "circumferential harmonics 0..N_f of the raceway interface functions (eqs 17-18)", 1, 64);
         s.integer("cms.n_chebyshev", 1, "Chebyshev orders 0..N_c across the groove (eqs 17-18)", 1, 16);
-        s.integer("cms.modes_per_harmonic", 2, "fixed-interface normal modes kept per harmonic and type", 0, 200);
-        s.real("cms.f_cut", 0.0, "Hz", "also keep every fixed-interface mode below this frequency (0: none)", 0.0,
-               1e7);
+        s.integer("cms.modes_per_harmonic", 2, "fixed-interface normal modes kept per harmonic and type", 0,
+                  200);
+        s.real("cms.f_cut", 0.0, "Hz", "also keep every fixed-interface mode below this frequency (0: none)",
+               0.0, 1e7);
 
         s.boolean("analysis.static", true, "bearing_sim run: static equilibrium");
         s.boolean("analysis.modes", true, "bearing_sim run: eigenfrequencies at operating.shaft_speed");
@@ -96,6 +101,66 @@ const common::ConfigSchema& bearing_schema() {
         s.real("analysis.max_frequency", 20000.0, "Hz", "highest natural frequency reported", 0.0, 1e7, true);
 
         s.string("output.directory", "results/bearing", "directory for result files (created if missing)");
+
+        // [transient]: bearing_sim transient (issue 7, paper section 6.2).
+        s.real("transient.sample_rate", 200000.0, "Hz",
+               "output sampling rate f_s of the time series and transfer functions", 0.0, 1e9, true);
+        s.real("transient.duration", 0.5, "s", "simulated bearing time", 0.0, 1e4, true);
+        s.integer("transient.substeps", 4,
+                  "Newmark steps per output sample, dt = 1/(f_s substeps) (period error ~ (2 pi f dt)^2/12; "
+                  "4 keeps "
+                  "the FRFs of the 6202 within ~1 % up to 20 kHz at f_s = 200 kHz)",
+                  1, 1000);
+        s.real("transient.discard", 0.0, "s", "start-up time left out of the transfer functions", 0.0, 1e4);
+        s.string("transient.excitation", "ball",
+                 "where the random force acts: ball (one rolling element, the paper) or "
+                 "ring (point force on the outer raceway)",
+                 {"ball", "ring"});
+        s.integer("transient.ball", 1, "excited ball 1..Z (transient.excitation = ball)", 1, 100);
+        s.real("transient.direction", 45.0, "deg",
+               "force direction in the (radial, axial) plane: 0 = radially outward, 90 = axial (+z)", -180.0,
+               180.0);
+        s.real(
+            "transient.ring_angle", 0.0, "deg",
+            "circumferential position of the ring force at the groove bottom (transient.excitation = ring)",
+            -360.0, 360.0);
+        s.real("transient.band_min", 100.0, "Hz", "lower edge of the random force spectrum", 0.0, 1e9);
+        s.real("transient.band_max", 20000.0, "Hz", "upper edge of the random force spectrum (<= f_s/2)", 0.0,
+               1e9, true);
+        s.real("transient.amplitude", 1e-5, "N",
+               "RMS of the random force; keep it small: the undamped ball rocking modes store energy ~ "
+               "amplitude^2 x "
+               "duration and feed the ring modes at twice their frequency through the second-order contact "
+               "approach",
+               0.0, 1e6, true);
+        s.integer("transient.seed", 1, "seed of the random force (same seed, same force on every platform)",
+                  0, 9.0e15);
+        s.integer("transient.segment", 32768,
+                  "Welch segment length in samples (resolution f_s/segment; a noise-free simulation needs "
+                  "resolution "
+                  "more than averages)",
+                  16, 1 << 26);
+        s.real("transient.overlap", 0.5, "", "Welch segment overlap fraction", 0.0, 0.95);
+        s.string("transient.window", "hann", "Welch window", {"hann", "rectangular"});
+        s.string("transient.store", "all",
+                 "time series written to transient.h5: all (generalised and modal coordinates), modal, none",
+                 {"all", "modal", "none"});
+        s.real("transient.residual_tolerance", 1e-4, "",
+               "Newton convergence: residual inf-norm over the RMS of the random force (transient.amplitude)",
+               0.0, 1.0, true);
+        s.real("transient.increment_tolerance", 1e-6, "",
+               "Newton convergence: next correction over the step's displacement increment", 0.0, 1e-2, true);
+        s.integer("transient.max_iterations", 30, "Newton iterations per step before the run fails", 1, 1000);
+        s.real("transient.refresh_ratio", 0.25, "",
+               "modified Newton-Raphson: refresh the tangent when an iteration reduces the residual by less "
+               "than this",
+               0.0, 1.0, true);
+        s.boolean("transient.contact_interpolation", true,
+                  "integrate with tabulated (cubic Hermite, accuracy-checked) copies of the lubricated "
+                  "contact laws");
+        s.real("transient.search_width", 0.3, "",
+               "half-width of the frequency window searched around each mode, relative to its frequency", 0.0,
+               0.9, true);
         return s;
     }();
     return schema;
@@ -103,19 +168,26 @@ const common::ConfigSchema& bearing_schema() {
 
 std::string to_string(ContactModel m) {
     switch (m) {
-    case ContactModel::dry: return "dry";
-    case ContactModel::ehl_fit: return "ehl-fit";
-    case ContactModel::ehl_table: return "ehl-table";
+    case ContactModel::dry:
+        return "dry";
+    case ContactModel::ehl_fit:
+        return "ehl-fit";
+    case ContactModel::ehl_table:
+        return "ehl-table";
     }
     return "?";
 }
 
 std::string to_string(ContactDamping d) {
     switch (d) {
-    case ContactDamping::none: return "none";
-    case ContactDamping::eq11: return "eq11";
-    case ContactDamping::table: return "table";
-    case ContactDamping::fixed: return "fixed";
+    case ContactDamping::none:
+        return "none";
+    case ContactDamping::eq11:
+        return "eq11";
+    case ContactDamping::table:
+        return "table";
+    case ContactDamping::fixed:
+        return "fixed";
     }
     return "?";
 }
@@ -146,7 +218,8 @@ BearingConfig build(common::Config cfg) {
     if (g.outer_diameter <= g.outer_groove_diameter())
         cfg.fail("geometry.outer_diameter", "must exceed the outer groove diameter d_m + D + P_d/2 = " +
                                                 common::format_value(g.outer_groove_diameter()) + " m");
-    if (g.outer_shoulder_diameter >= g.outer_groove_diameter() || g.outer_shoulder_diameter <= g.pitch_diameter)
+    if (g.outer_shoulder_diameter >= g.outer_groove_diameter() ||
+        g.outer_shoulder_diameter <= g.pitch_diameter)
         cfg.fail("geometry.outer_shoulder_diameter",
                  "must lie between the pitch diameter and the outer groove diameter " +
                      common::format_value(g.outer_groove_diameter()) + " m");
@@ -159,7 +232,8 @@ BearingConfig build(common::Config cfg) {
         cfg.fail("geometry.width", "is narrower than the outer raceway groove (" +
                                        common::format_value(2.0 * half_groove) + " m)");
     if (g.radial_clearance >= 2.0 * g.centre_distance())
-        cfg.fail("geometry.radial_clearance", "exceeds 2 (f_i + f_o - 1) D: the balls can never touch both grooves");
+        cfg.fail("geometry.radial_clearance",
+                 "exceeds 2 (f_i + f_o - 1) D: the balls can never touch both grooves");
 
     Materials& m = b.materials;
     m.ball_youngs_modulus = cfg.real("materials.ball_youngs_modulus");
@@ -185,11 +259,13 @@ BearingConfig build(common::Config cfg) {
 
     ContactSettings& c = b.contact;
     const std::string model = cfg.string("contact.model");
-    c.model = model == "dry" ? ContactModel::dry : model == "ehl-fit" ? ContactModel::ehl_fit : ContactModel::ehl_table;
+    c.model = model == "dry"       ? ContactModel::dry
+              : model == "ehl-fit" ? ContactModel::ehl_fit
+                                   : ContactModel::ehl_table;
     c.table_path = cfg.string("contact.table");
     const std::string damping = cfg.string("contact.damping");
-    c.damping = damping == "none"   ? ContactDamping::none
-                : damping == "eq11" ? ContactDamping::eq11
+    c.damping = damping == "none"    ? ContactDamping::none
+                : damping == "eq11"  ? ContactDamping::eq11
                 : damping == "table" ? ContactDamping::table
                                      : ContactDamping::fixed;
     c.fixed_damping = cfg.real("contact.damping_value");
@@ -229,6 +305,54 @@ BearingConfig build(common::Config cfg) {
     an.sweep = cfg.boolean("analysis.sweep");
     an.max_frequency_hz = cfg.real("analysis.max_frequency");
 
+    TransientSettings& tr = b.transient;
+    tr.sample_rate_hz = cfg.real("transient.sample_rate");
+    tr.duration_s = cfg.real("transient.duration");
+    tr.substeps = static_cast<int>(cfg.integer("transient.substeps"));
+    tr.discard_s = cfg.real("transient.discard");
+    tr.site = cfg.string("transient.excitation") == "ring" ? ExcitationSite::ring : ExcitationSite::ball;
+    tr.ball = static_cast<int>(cfg.integer("transient.ball"));
+    tr.direction_deg = cfg.real("transient.direction");
+    tr.ring_angle_deg = cfg.real("transient.ring_angle");
+    tr.band_min_hz = cfg.real("transient.band_min");
+    tr.band_max_hz = cfg.real("transient.band_max");
+    tr.amplitude_n = cfg.real("transient.amplitude");
+    tr.seed = static_cast<std::uint64_t>(cfg.integer("transient.seed"));
+    tr.segment = static_cast<int>(cfg.integer("transient.segment"));
+    tr.overlap = cfg.real("transient.overlap");
+    tr.window =
+        cfg.string("transient.window") == "rectangular" ? WelchWindow::rectangular : WelchWindow::hann;
+    const std::string store = cfg.string("transient.store");
+    tr.store = store == "all"     ? TransientStore::all
+               : store == "modal" ? TransientStore::modal
+                                  : TransientStore::none;
+    tr.residual_tolerance = cfg.real("transient.residual_tolerance");
+    tr.increment_tolerance = cfg.real("transient.increment_tolerance");
+    tr.max_iterations = static_cast<int>(cfg.integer("transient.max_iterations"));
+    tr.refresh_ratio = cfg.real("transient.refresh_ratio");
+    tr.contact_interpolation = cfg.boolean("transient.contact_interpolation");
+    tr.search_width = cfg.real("transient.search_width");
+    if (tr.ball > g.balls)
+        cfg.fail("transient.ball", "exceeds the number of balls geometry.balls = " + std::to_string(g.balls));
+    if (tr.band_max_hz > 0.5 * tr.sample_rate_hz)
+        cfg.fail("transient.band_max", "exceeds the Nyquist frequency f_s/2 = " +
+                                           common::format_value(0.5 * tr.sample_rate_hz) + " Hz");
+    if (tr.band_min_hz >= tr.band_max_hz) cfg.fail("transient.band_min", "must be below transient.band_max");
+    if (tr.discard_s >= tr.duration_s)
+        cfg.fail("transient.discard", "must be shorter than transient.duration");
+    {
+        const double analysed = static_cast<double>(std::llround(tr.duration_s * tr.sample_rate_hz) -
+                                                    std::llround(tr.discard_s * tr.sample_rate_hz));
+        if (tr.segment > analysed)
+            cfg.fail("transient.segment", "is longer than the analysed record (" +
+                                              common::format_value(analysed) +
+                                              " samples = (duration - discard) f_s)");
+        const double band_bins = (tr.band_max_hz - tr.band_min_hz) * tr.segment / tr.sample_rate_hz;
+        if (band_bins < 1.0)
+            cfg.fail("transient.band_max",
+                     "leaves no frequency line of the Welch segments inside the force band");
+    }
+
     b.output_directory = cfg.string("output.directory");
     if (b.output_directory.empty()) cfg.fail("output.directory", "must not be empty");
     b.effective_toml = cfg.to_toml();
@@ -238,7 +362,8 @@ BearingConfig build(common::Config cfg) {
 
 } // namespace
 
-BearingConfig load_bearing_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+BearingConfig load_bearing_config(const std::filesystem::path& path,
+                                  const std::vector<std::string>& overrides) {
     return build(common::parse_config_file(bearing_schema(), path, overrides));
 }
 

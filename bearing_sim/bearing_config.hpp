@@ -7,6 +7,7 @@
 #include "common/config.hpp"
 #include "common/lubricant.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,15 +16,15 @@ namespace bearing {
 
 /// Deep-groove ball bearing geometry.
 struct BearingGeometry {
-    int balls = 0;                     ///< number of rolling elements Z [-]
-    double ball_diameter = 0.0;        ///< ball diameter D [m]
-    double pitch_diameter = 0.0;       ///< pitch diameter d_m [m]
-    double inner_conformity = 0.0;     ///< inner groove radius / ball diameter f_i [-]
-    double outer_conformity = 0.0;     ///< outer groove radius / ball diameter f_o [-]
-    double radial_clearance = 0.0;     ///< radial internal clearance P_d (diametral play) [m]
-    double bore = 0.0;                 ///< inner-ring bore [m]
-    double outer_diameter = 0.0;       ///< outer-ring outside diameter [m]
-    double width = 0.0;                ///< ring width [m]
+    int balls = 0;                        ///< number of rolling elements Z [-]
+    double ball_diameter = 0.0;           ///< ball diameter D [m]
+    double pitch_diameter = 0.0;          ///< pitch diameter d_m [m]
+    double inner_conformity = 0.0;        ///< inner groove radius / ball diameter f_i [-]
+    double outer_conformity = 0.0;        ///< outer groove radius / ball diameter f_o [-]
+    double radial_clearance = 0.0;        ///< radial internal clearance P_d (diametral play) [m]
+    double bore = 0.0;                    ///< inner-ring bore [m]
+    double outer_diameter = 0.0;          ///< outer-ring outside diameter [m]
+    double width = 0.0;                   ///< ring width [m]
     double outer_shoulder_diameter = 0.0; ///< outer-ring land (shoulder) diameter [m]
 
     /// Inner groove bottom diameter d_i = d_m - D - P_d/2 [m].
@@ -62,9 +63,9 @@ enum class ContactDamping { none, eq11, table, fixed };
 
 struct ContactSettings {
     ContactModel model = ContactModel::dry;
-    std::string table_path;        ///< HDF5 table of ehl_tables (for ehl-table) [path]
+    std::string table_path; ///< HDF5 table of ehl_tables (for ehl-table) [path]
     ContactDamping damping = ContactDamping::eq11;
-    double fixed_damping = 0.0;    ///< viscous damping per contact for damping = fixed [N s/m]
+    double fixed_damping = 0.0; ///< viscous damping per contact for damping = fixed [N s/m]
 };
 
 /// Speed sweep: `points` speeds evenly spaced in [min, max].
@@ -81,8 +82,8 @@ enum class RingModel { flexible, rigid };
 
 struct RingSettings {
     RingModel model = RingModel::flexible;
-    MeshOptions mesh;  ///< cross-section mesh of the FE model
-    CmsOptions cms;    ///< CMS reduction sizes
+    MeshOptions mesh; ///< cross-section mesh of the FE model
+    CmsOptions cms;   ///< CMS reduction sizes
 };
 
 /// What `bearing_sim run` does and the frequency range of the modal analyses.
@@ -91,6 +92,44 @@ struct AnalysisSettings {
     bool modes = true;
     bool sweep = true;
     double max_frequency_hz = 20000.0; ///< modes up to this frequency [Hz]
+};
+
+/// Where the random force of the transient analysis acts.
+enum class ExcitationSite { ball, ring };
+
+/// Window of the Welch transfer-function estimate.
+enum class WelchWindow { hann, rectangular };
+
+/// Time series written by `bearing_sim transient`.
+enum class TransientStore { all, modal, none };
+
+/// Transient analysis (paper section 6.2; issue 7): Newmark integration of the nonlinear bearing under a
+/// seeded band-limited random force, Welch H1 transfer functions and modal damping.
+struct TransientSettings {
+    double sample_rate_hz = 200000.0; ///< output sampling rate f_s [Hz]
+    double duration_s = 0.5;          ///< simulated bearing time [s]
+    int substeps = 4;                 ///< Newmark steps per output sample: dt = 1/(f_s substeps) [-]
+    double discard_s = 0.0;           ///< start-up time left out of the transfer functions [s]
+    ExcitationSite site = ExcitationSite::ball;
+    int ball = 1; ///< excited ball, 1..Z (site = ball) [-]
+    double direction_deg =
+        45.0; ///< force direction in the (radial, axial) plane, 0 = radial outward, 90 = +z [deg]
+    double ring_angle_deg = 0.0;  ///< circumferential position of the ring force (site = ring) [deg]
+    double band_min_hz = 100.0;   ///< lower edge of the force spectrum [Hz]
+    double band_max_hz = 20000.0; ///< upper edge of the force spectrum [Hz]
+    double amplitude_n = 1e-5;    ///< RMS of the random force [N] (small: see the schema doc)
+    std::uint64_t seed = 1;       ///< random seed [-]
+    int segment = 32768;          ///< Welch segment length [samples] (resolution f_s/segment)
+    double overlap = 0.5;         ///< Welch segment overlap fraction [-]
+    WelchWindow window = WelchWindow::hann;
+    TransientStore store = TransientStore::all;
+    double residual_tolerance = 1e-4;  ///< Newton residual inf-norm over the RMS of the random force [-]
+    double increment_tolerance = 1e-6; ///< next Newton correction over the step's displacement increment [-]
+    int max_iterations = 30;           ///< Newton iterations per step before failing [-]
+    double refresh_ratio =
+        0.25; ///< refresh the tangent when the residual falls by less than this per iteration [-]
+    bool contact_interpolation = true; ///< tabulate lubricated contact laws for the integration
+    double search_width = 0.3;         ///< half-width of the frequency window around each mode, relative [-]
 };
 
 /// Validated configuration of one bearing run.
@@ -104,6 +143,7 @@ struct BearingConfig {
     SpeedSweep sweep;
     RingSettings ring;
     AnalysisSettings analysis;
+    TransientSettings transient;
     std::string output_directory;
     /// The effective configuration (every key) as TOML, recorded in every output.
     std::string effective_toml;
@@ -116,7 +156,8 @@ const common::ConfigSchema& bearing_schema();
 
 /// Reads, validates and cross-checks a config file with --set overrides; throws common::Error naming
 /// the key and its position.
-BearingConfig load_bearing_config(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+BearingConfig load_bearing_config(const std::filesystem::path& path,
+                                  const std::vector<std::string>& overrides = {});
 
 /// As load_bearing_config, from TOML text (tests).
 BearingConfig parse_bearing_config(const std::string& text, const std::string& source_name,

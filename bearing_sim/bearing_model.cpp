@@ -6,7 +6,6 @@
 #include "common/error.hpp"
 
 #include <Eigen/Dense>
-
 #include <cmath>
 #include <numbers>
 
@@ -26,7 +25,8 @@ BearingModel::BearingModel(const BearingConfig& cfg, std::shared_ptr<const Outer
     ball_mass_ = bearing::ball_mass(g, cfg_.materials);
     mass_ = Eigen::MatrixXd::Zero(size(), size());
     mass_.topLeftCorner(n_ring_, n_ring_) = ring_->mass();
-    for (int i = n_ring_; i < size(); ++i) mass_(i, i) = ball_mass_;
+    for (int i = n_ring_; i < size(); ++i)
+        mass_(i, i) = ball_mass_;
     r_ci_ = 0.5 * g.inner_groove_diameter() + g.inner_conformity * g.ball_diameter;
     r_co_ = ring_->section().groove_centre_radius();
     li0_ = (g.inner_conformity - 0.5) * g.ball_diameter;
@@ -45,6 +45,13 @@ BearingModel::BearingModel(const BearingConfig& cfg, std::shared_ptr<const Outer
     law_o_.resize(balls_);
     psi_.assign(balls_, Eigen::Matrix<double, 2, Eigen::Dynamic>(2, n_ring_));
     mean_alpha_ = g.free_contact_angle();
+    {
+        // The CMS ring matrices are block diagonal: keep a sparse copy (exact zeros pruned) for
+        // internal_force.
+        const Eigen::MatrixXd& k = ring_->stiffness();
+        ring_k_sparse_ = k.sparseView(0.0, 0.0);
+        ring_k_is_sparse_ = ring_k_sparse_.nonZeros() < 0.3 * static_cast<double>(k.size());
+    }
     set_speed(cfg_.operating.shaft_speed_rpm);
     set_time(0.0);
     set_reference(initial_guess());
@@ -56,16 +63,76 @@ void BearingModel::set_speed(double rpm) {
     speed_rpm_ = rpm;
     cage_speed_ = bearing::cage_speed(cfg_.geometry, rpm_to_rad_s(rpm), mean_alpha_);
     set_time(time_);
+    if (interpolation_) build_interpolants();
 }
 
 void BearingModel::set_time(double t) {
     time_ = t;
-    for (int s = 0; s < balls_; ++s) theta_[s] = cage_speed_ * t + 2.0 * pi * s / balls_;
-    update_maps();
+    bool changed = !maps_valid_;
+    for (int s = 0; s < balls_; ++s) {
+        const double th = cage_speed_ * t + 2.0 * pi * s / balls_;
+        changed = changed || th != theta_[s];
+        theta_[s] = th;
+    }
+    if (changed) update_maps(); // non-rotating bearings: the raceway maps stay valid
 }
 
 void BearingModel::update_maps() {
-    for (int s = 0; s < balls_; ++s) ring_->raceway_map(theta_[s], z_ref_[s], psi_[s]);
+    for (int s = 0; s < balls_; ++s)
+        ring_->raceway_map(theta_[s], z_ref_[s], psi_[s]);
+    maps_valid_ = true;
+    compact_maps();
+}
+
+void BearingModel::compact_maps() {
+    // Pattern: the union of the nonzero entries seen so far (first from a few generic angles), extended
+    // whenever a map has a nonzero outside it, so the compact maps are always exact.
+    if (map_cols_r_.empty() && map_cols_z_.empty()) {
+        std::vector<char> used_r(n_ring_, 0), used_z(n_ring_, 0);
+        Eigen::Matrix<double, 2, Eigen::Dynamic> probe(2, n_ring_);
+        for (const double th : {0.1234567, 1.2345678, 2.3456789, 4.0123457}) {
+            ring_->raceway_map(th, 0.37 * z0_, probe);
+            for (int j = 0; j < n_ring_; ++j) {
+                used_r[j] |= probe(0, j) != 0.0;
+                used_z[j] |= probe(1, j) != 0.0;
+            }
+        }
+        for (int j = 0; j < n_ring_; ++j) {
+            if (used_r[j]) map_cols_r_.push_back(j);
+            if (used_z[j]) map_cols_z_.push_back(j);
+        }
+    }
+    auto covered = [&](const std::vector<int>& cols, int row, int s) {
+        std::size_t k = 0;
+        for (int j = 0; j < n_ring_; ++j) {
+            if (k < cols.size() && cols[k] == j) {
+                ++k;
+                continue;
+            }
+            if (psi_[s](row, j) != 0.0) return false;
+        }
+        return true;
+    };
+    for (int s = 0; s < balls_; ++s)
+        if (!covered(map_cols_r_, 0, s) || !covered(map_cols_z_, 1, s)) {
+            map_cols_r_.clear();
+            map_cols_z_.clear();
+            for (int j = 0; j < n_ring_; ++j) {
+                map_cols_r_.push_back(j);
+                map_cols_z_.push_back(j);
+            }
+            break;
+        }
+    map_r_.resize(balls_);
+    map_z_.resize(balls_);
+    for (int s = 0; s < balls_; ++s) {
+        map_r_[s].resize(map_cols_r_.size());
+        map_z_[s].resize(map_cols_z_.size());
+        for (std::size_t k = 0; k < map_cols_r_.size(); ++k)
+            map_r_[s][k] = psi_[s](0, map_cols_r_[k]);
+        for (std::size_t k = 0; k < map_cols_z_.size(); ++k)
+            map_z_[s][k] = psi_[s](1, map_cols_z_[k]);
+    }
 }
 
 double BearingModel::set_reference(const Eigen::VectorXd& x) {
@@ -98,11 +165,207 @@ double BearingModel::set_reference(const Eigen::VectorXd& x) {
     }
     mean_alpha_ = sum_alpha / balls_;
     cage_speed_ = bearing::cage_speed(g, rpm_to_rad_s(speed_rpm_), mean_alpha_);
+    maps_valid_ = false;
     set_time(time_);
+    if (interpolation_) enable_contact_interpolation(x, interpolation_options_);
     return change;
 }
 
-void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, const EvalRequest& req) const {
+void BearingModel::enable_contact_interpolation(const Eigen::VectorXd& x,
+                                                const ContactInterpolantOptions& options) {
+    std::vector<BallEval> balls;
+    evaluate(x, Eigen::VectorXd::Zero(size()), {nullptr, nullptr, nullptr, &balls});
+    delta_ref_i_.resize(balls_);
+    delta_ref_o_.resize(balls_);
+    for (int s = 0; s < balls_; ++s) {
+        delta_ref_i_[s] = balls[s].inner.approach;
+        delta_ref_o_[s] = balls[s].outer.approach;
+    }
+    interpolation_options_ = options;
+    interpolation_ = true;
+    build_interpolants();
+}
+
+void BearingModel::disable_contact_interpolation() {
+    interpolation_ = false;
+    interp_i_.clear();
+    interp_o_.clear();
+    hertz_i_.clear();
+    hertz_o_.clear();
+}
+
+int BearingModel::interpolated_contacts() const {
+    int n = 0;
+    if (!interpolation_) return 0;
+    for (const auto& p : interp_i_)
+        n += p != nullptr;
+    for (const auto& p : interp_o_)
+        n += p != nullptr;
+    return n;
+}
+
+double BearingModel::interpolation_force_error() const {
+    double e = 0.0;
+    for (const auto* v : {&interp_i_, &interp_o_})
+        for (const auto& p : *v)
+            if (p) e = std::max(e, p->force_error());
+    return e;
+}
+
+void BearingModel::build_interpolants() {
+    const BearingGeometry& g = cfg_.geometry;
+    const double omega = rpm_to_rad_s(speed_rpm_);
+    interp_i_.clear();
+    interp_o_.clear();
+    interp_i_.resize(balls_);
+    interp_o_.resize(balls_);
+    hertz_i_.assign(balls_, 0.0);
+    hertz_o_.assign(balls_, 0.0);
+    // Per contact: closed-form dry Hertz (the dry law, and every law without entrainment: u_s = 0, flagged
+    // dry_no_speed), a table (lubricated, closed at the reference) or the exact law (open at the reference).
+    auto make = [&](const common::ContactLaw& law, double alpha, double delta,
+                    double& k_hertz) -> std::unique_ptr<ContactInterpolant> {
+        const double us = sum_velocity(g, omega, alpha);
+        const bool dry =
+            law.name() == "dry" || (us == 0.0 && (law.evaluate(std::max(delta, 1e-9), 0.0, us).flags &
+                                                  common::contact_flag_dry_no_speed) != 0);
+        if (dry) {
+            k_hertz = law.geometry().k_hertz;
+            return nullptr;
+        }
+        if (!(delta > 0.0)) return nullptr;
+        return std::make_unique<ContactInterpolant>(law, us, delta, interpolation_options_);
+    };
+    for (int s = 0; s < balls_; ++s) {
+        interp_i_[s] = make(*law_i_[s], alpha_i_[s], delta_ref_i_[s], hertz_i_[s]);
+        interp_o_[s] = make(*law_o_[s], alpha_o_[s], delta_ref_o_[s], hertz_o_[s]);
+    }
+}
+
+namespace {
+/// sum_k w_k q[cols_k] and the same for qd (compact raceway map row, hand loop).
+inline void map_row(const std::vector<double>& w, const std::vector<int>& cols, const double* q,
+                    const double* qd, double& u, double& ud) {
+    double a = 0.0, b = 0.0;
+    const std::size_t n = cols.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        a += w[k] * q[cols[k]];
+        b += w[k] * qd[cols[k]];
+    }
+    u = a;
+    ud = b;
+}
+/// Dry Hertz f = k delta^1.5, df/ddelta = 1.5 k delta^0.5 (zero when open), as common::DryHertzLaw.
+inline common::ContactResponse hertz(double k, double delta) {
+    common::ContactResponse r;
+    if (delta > 0.0) {
+        const double sq = std::sqrt(delta);
+        r.force = k * delta * sq;
+        r.stiffness = 1.5 * k * sq;
+    }
+    return r;
+}
+} // namespace
+
+void BearingModel::internal_force(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
+                                  Eigen::VectorXd& f) const {
+    const BearingGeometry& g = cfg_.geometry;
+    const int n = size();
+    const int nr = n_ring_;
+    if (f.size() != n) f.resize(n);
+    const double* q = x.data();
+    const double* qd = xdot.data();
+    double* fr = f.data();
+    if (ring_k_is_sparse_) {
+        const int* outer = ring_k_sparse_.outerIndexPtr();
+        const int* inner = ring_k_sparse_.innerIndexPtr();
+        const double* val = ring_k_sparse_.valuePtr();
+        for (int i = 0; i < nr; ++i) {
+            double acc = 0.0;
+            for (int k = outer[i]; k < outer[i + 1]; ++k)
+                acc += val[k] * q[inner[k]];
+            fr[i] = acc;
+        }
+    } else {
+        f.head(nr).noalias() = ring_->stiffness() * x.head(nr);
+    }
+    f.tail(n - nr).setZero();
+    const double omega = rpm_to_rad_s(speed_rpm_);
+    const bool fixed_damping = cfg_.contact.damping == ContactDamping::fixed;
+    const bool fast = interpolation_ && !interp_i_.empty();
+    for (int s = 0; s < balls_; ++s) {
+        const int j = ball_index(s);
+        // Ball centre relative to the groove centres from the small offsets d_m/2 - r_c (no cancellation of
+        // the pitch radius: the approach keeps ~2 more digits than b - c from absolute positions).
+        const double v = x(j), bz = x(j + 1);
+        const double bdx = xdot(j), bdz = xdot(j + 1);
+
+        // Inner contact: fixed groove centre.
+        const double gix = (0.5 * g.pitch_diameter - r_ci_) + v, giz = bz;
+        const double li = std::sqrt(gix * gix + giz * giz);
+        const double nix = gix / li, niz = giz / li;
+        const double di = li - li0_;
+        const double di_dot = nix * bdx + niz * bdz;
+        common::ContactResponse ri;
+        if (fast && hertz_i_[s] > 0.0)
+            ri = hertz(hertz_i_[s], di);
+        else if (fast && interp_i_[s])
+            ri = interp_i_[s]->evaluate(di, di_dot);
+        else
+            ri = law_i_[s]->evaluate(di, di_dot, sum_velocity(g, omega, alpha_i_[s]));
+        const double ci = fixed_damping ? cfg_.contact.fixed_damping : ri.damping;
+
+        // Outer contact: groove centre moves with the raceway displacement at the contact point.
+        double ur, uz, udr, udz;
+        map_row(map_r_[s], map_cols_r_, q, qd, ur, udr);
+        map_row(map_z_[s], map_cols_z_, q, qd, uz, udz);
+        const double gox = ((0.5 * g.pitch_diameter - r_co_) + v) - ur, goz = bz - uz;
+        const double lo = std::sqrt(gox * gox + goz * goz);
+        const double nox = gox / lo, noz = goz / lo;
+        const double dd = lo - lo0_;
+        const double do_dot = nox * (bdx - udr) + noz * (bdz - udz);
+        common::ContactResponse ro;
+        if (fast && hertz_o_[s] > 0.0)
+            ro = hertz(hertz_o_[s], dd);
+        else if (fast && interp_o_[s])
+            ro = interp_o_[s]->evaluate(dd, do_dot);
+        else
+            ro = law_o_[s]->evaluate(dd, do_dot, sum_velocity(g, omega, alpha_o_[s]));
+        const double co = fixed_damping ? cfg_.contact.fixed_damping : ro.damping;
+
+        const double Fi = ri.force + ci * di_dot;
+        const double Fo = ro.force + co * do_dot;
+        fr[j] += Fi * nix + Fo * nox;
+        fr[j + 1] += Fi * niz + Fo * noz;
+        const double pr = Fo * nox, pz = Fo * noz;
+        for (std::size_t k = 0; k < map_cols_r_.size(); ++k)
+            fr[map_cols_r_[k]] -= map_r_[s][k] * pr;
+        for (std::size_t k = 0; k < map_cols_z_.size(); ++k)
+            fr[map_cols_z_[k]] -= map_z_[s][k] * pz;
+    }
+}
+
+void BearingModel::contact_approaches(const Eigen::VectorXd& x, Eigen::VectorXd& inner,
+                                      Eigen::VectorXd& outer) const {
+    const BearingGeometry& g = cfg_.geometry;
+    inner.resize(balls_);
+    outer.resize(balls_);
+    const double* q = x.data();
+    for (int s = 0; s < balls_; ++s) {
+        const int j = ball_index(s);
+        const double v = x(j), bz = x(j + 1);
+        const double gix = (0.5 * g.pitch_diameter - r_ci_) + v;
+        inner(s) = std::sqrt(gix * gix + bz * bz) - li0_;
+        double ur, uz, dummy_r, dummy_z;
+        map_row(map_r_[s], map_cols_r_, q, q, ur, dummy_r);
+        map_row(map_z_[s], map_cols_z_, q, q, uz, dummy_z);
+        const double gox = ((0.5 * g.pitch_diameter - r_co_) + v) - ur, goz = bz - uz;
+        outer(s) = std::sqrt(gox * gox + goz * goz) - lo0_;
+    }
+}
+
+void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
+                            const EvalRequest& req) const {
     const BearingGeometry& g = cfg_.geometry;
     const int n = size();
     if (req.internal_force) {
@@ -182,10 +445,10 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         if (req.balls) {
             BallEval& e = (*req.balls)[s];
             e.theta = theta_[s];
-            e.inner = {di, di_dot, ri.force, ri.stiffness, ci, std::atan2(std::fabs(ni.y()), -ni.x()), us_i,
-                       ri.M, ri.L, ri.flags};
-            e.outer = {dd, do_dot, ro.force, ro.stiffness, co, std::atan2(std::fabs(no.y()), no.x()), us_o,
-                       ro.M, ro.L, ro.flags};
+            e.inner = {di,   di_dot, ri.force, ri.stiffness, ci, std::atan2(std::fabs(ni.y()), -ni.x()),
+                       us_i, ri.M,   ri.L,     ri.flags};
+            e.outer = {dd,   do_dot, ro.force, ro.stiffness, co, std::atan2(std::fabs(no.y()), no.x()),
+                       us_o, ro.M,   ro.L,     ro.flags};
         }
     }
 }
@@ -194,7 +457,8 @@ Eigen::VectorXd BearingModel::external_force() const {
     Eigen::VectorXd f = ring_load_;
     if (centrifugal_) {
         const double Fc = ball_mass_ * cage_speed_ * cage_speed_ * 0.5 * cfg_.geometry.pitch_diameter;
-        for (int s = 0; s < balls_; ++s) f(ball_index(s)) += Fc;
+        for (int s = 0; s < balls_; ++s)
+            f(ball_index(s)) += Fc;
     }
     return f;
 }

@@ -3,9 +3,9 @@
 /// as point masses with a radial (v) and an axial (w) DOF at prescribed angles theta_s = omega_m t +
 /// (s-1) 2 pi/Z (eqs 12-13), and the outer ring (flexible CMS or rigid) carrying the external load.
 ///
-/// Contact geometry (in the plane of ball s; r radial, z axial): inner groove centre c_i = (d_i/2 + f_i D, 0),
-/// fixed; outer groove centre c_o = (d_o/2 - f_o D, 0) + (u_r, u_z), with the raceway displacement
-/// (u_r, u_z) = Psi(theta_s, z_s) q of the ring at the ball's contact point z_s; ball centre b = (d_m/2 + v, w).
+/// Contact geometry (in the plane of ball s; r radial, z axial): inner groove centre c_i = (d_i/2 + f_i D,
+/// 0), fixed; outer groove centre c_o = (d_o/2 - f_o D, 0) + (u_r, u_z), with the raceway displacement (u_r,
+/// u_z) = Psi(theta_s, z_s) q of the ring at the ball's contact point z_s; ball centre b = (d_m/2 + v, w).
 /// Approach delta = |b - c| - (f - 1/2) D, normal n = (b - c)/|b - c|. The contact forces act along n:
 /// generalised internal forces F d(delta)/dx (eqs 19-21, corrected in NOTES.md), tangent
 /// k J^T J + F G^T (I - n n^T)/l G. The contact point z_s and the contact laws' curvature (Rx depends on the
@@ -13,11 +13,12 @@
 /// Sign: with the outer ring pushed to +z the outer normals point to -z; reported angles are |alpha|.
 
 #include "bearing_sim/bearing_config.hpp"
+#include "bearing_sim/contact_interpolant.hpp"
 #include "bearing_sim/outer_ring.hpp"
 #include "common/contact_law.hpp"
 
 #include <Eigen/Core>
-
+#include <Eigen/SparseCore>
 #include <memory>
 #include <vector>
 
@@ -81,6 +82,26 @@ public:
     /// Evaluates the model at (x, xdot).
     void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, const EvalRequest& req) const;
 
+    /// Internal force f_int(x, xdot) only: the residual path of the time integration (issue 7). No tangent
+    /// assembly, no allocation once f has the right size, the ring stiffness applied as a sparse product
+    /// and, when enabled, the tabulated contact laws. Equals evaluate()'s internal force to rounding (and
+    /// to the interpolants' tolerances) [N].
+    void internal_force(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, Eigen::VectorXd& f) const;
+    /// Approaches delta [m] of the inner and outer contact of every ball at x, with the cancellation-free
+    /// geometry of internal_force() (diagnostics of the time integration: approach changes, energy).
+    void contact_approaches(const Eigen::VectorXd& x, Eigen::VectorXd& inner, Eigen::VectorXd& outer) const;
+    /// For internal_force() only ("fast contacts"): replaces each lubricated contact law (u_s > 0, not dry)
+    /// by a verified ContactInterpolant around the contact's approach at state x, and evaluates dry Hertz
+    /// contacts (the dry law, or any law at u_s = 0) in closed form inline. Rebuilt automatically by
+    /// set_reference() and set_speed(). evaluate() always uses the exact laws.
+    void enable_contact_interpolation(const Eigen::VectorXd& x,
+                                      const ContactInterpolantOptions& options = {});
+    void disable_contact_interpolation();
+    /// Number of contacts currently tabulated (0 when disabled; dry contacts are not tabulated).
+    int interpolated_contacts() const;
+    /// Largest verified midpoint force error of the tables (relative) [-].
+    double interpolation_force_error() const;
+
     /// External force: the operating loads on the ring and the balls' centrifugal force [N].
     Eigen::VectorXd external_force() const;
     /// Generalised force of a unit axial ring load (its dot product with x is the mean axial raceway
@@ -110,7 +131,23 @@ private:
     std::vector<std::unique_ptr<common::ContactLaw>> law_i_, law_o_;
     std::vector<Eigen::Matrix<double, 2, Eigen::Dynamic>> psi_;
     double mean_alpha_ = 0.0;
+    bool maps_valid_ = false;
+    // fast residual path (internal_force)
+    Eigen::SparseMatrix<double, Eigen::RowMajor> ring_k_sparse_;
+    bool ring_k_is_sparse_ = false;
+    bool interpolation_ = false;
+    ContactInterpolantOptions interpolation_options_;
+    std::vector<double> delta_ref_i_, delta_ref_o_;
+    std::vector<std::unique_ptr<ContactInterpolant>> interp_i_, interp_o_;
+    std::vector<double> hertz_i_,
+        hertz_o_; ///< k_hertz of contacts evaluated in closed form (0: not) [N/m^1.5]
+    // Compact raceway maps for internal_force: the ring coordinates that can enter u_r (row 0) and u_z
+    // (row 1) of a map (the CMS maps are sparse: constraint coordinates only), and each ball's values there.
+    std::vector<int> map_cols_r_, map_cols_z_;
+    std::vector<std::vector<double>> map_r_, map_z_;
+    void compact_maps();
     void update_maps();
+    void build_interpolants();
 };
 
 } // namespace bearing
