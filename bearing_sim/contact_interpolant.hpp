@@ -23,7 +23,7 @@ struct ContactInterpolantOptions {
     double range = 4.0;                ///< grid covers [delta_ref / range, delta_ref range] [-], > 1
     int initial_intervals = 64;        ///< first grid size before refinement [-]
     int max_intervals = 16384;         ///< refinement limit; beyond it the build fails [-]
-    double force_tolerance = 1e-11;    ///< max midpoint |f - f_law| / f_law [-]
+    double force_tolerance = 1e-10;    ///< max midpoint |f - f_law| / f_law [-]
     double stiffness_tolerance = 1e-6; ///< max midpoint |k - k_law| / k_law [-]
     double damping_tolerance = 1e-8;   ///< max midpoint |c - c_law| / max(c_law) [-]
 };

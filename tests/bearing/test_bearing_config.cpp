@@ -52,7 +52,7 @@ TEST(BearingConfig, ImpossibleGeometryNamesTheKey) {
               std::string::npos);
     EXPECT_NE(error_of({"geometry.ball_diameter=14e-3"}).find("half the pitch diameter"), std::string::npos);
     EXPECT_NE(error_of({"geometry.width=2e-3"}).find("narrower than the outer raceway groove"), std::string::npos);
-    EXPECT_NE(error_of({"contact.model=ehl-table"}).find("contact.table"), std::string::npos);
+    EXPECT_NE(error_of({"contact.model=ehl-table", "contact.table="}).find("contact.table"), std::string::npos);
     EXPECT_NE(error_of({"contact.model=ehl-table", "contact.table=/no/such/table.h5"}).find("does not exist"),
               std::string::npos);
     EXPECT_NE(error_of({"sweep.speed_min=100", "sweep.speed_max=50"}).find("sweep.speed_max"), std::string::npos);

@@ -177,7 +177,7 @@ TEST(BearingModel, TableContactLawMatchesFitLawWithAFitTable) {
     t.meta.viscosity = "fit";
     const std::filesystem::path p = std::filesystem::temp_directory_path() / "ehlb_fit_table.h5";
     t.write(p);
-    const BearingConfig cf = reference({"operating.shaft_speed=6000"});
+    const BearingConfig cf = reference({"operating.shaft_speed=6000", "contact.model=ehl-fit"});
     const BearingConfig ct = reference({"operating.shaft_speed=6000", "contact.model=ehl-table",
                                         "contact.table=" + p.string(), "contact.damping=eq11"});
     BearingModel mf(cf, rigid_ring(cf));

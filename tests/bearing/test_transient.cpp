@@ -41,13 +41,20 @@ TEST(BearingFastPath, InternalForceMatchesEvaluate) {
         std::vector<std::string> overrides;
         bool rigid;
         double tol;
+        double interpolation_tol; ///< bound on the tabulated laws' verified force error [-]
     };
     const std::vector<Case> cases = {
-        {{"contact.model=dry", "contact.damping=fixed"}, false, 1e-12},
-        {{"operating.shaft_speed=6000", "operating.radial_load=20"},
+        {{"contact.model=dry", "contact.damping=fixed"}, false, 1e-12, 1e-10},
+        {{"contact.model=ehl-fit", "operating.shaft_speed=6000", "operating.radial_load=20"},
          false,
-         1e-9}, // ehl-fit tables, eq 11 damping
-        {{"operating.shaft_speed=3000", "contact.damping=fixed"}, true, 1e-9},
+         1e-9,
+         1e-10}, // ehl-fit tabulated, eq 11 damping
+        {{"contact.model=ehl-fit", "operating.shaft_speed=3000", "contact.damping=fixed"}, true, 1e-9, 1e-10},
+        // the shipped EHL table: its spring inversion is converged to ~1e-10, so is the tabulated copy
+        {{"contact.model=ehl-table", "operating.shaft_speed=6000", "operating.radial_load=20"},
+         false,
+         1e-8,
+         1e-9},
     };
     for (const Case& c : cases) {
         const BearingConfig cfg = reference(c.overrides);
@@ -76,18 +83,18 @@ TEST(BearingFastPath, InternalForceMatchesEvaluate) {
         if (cfg.operating.shaft_speed_rpm > 0) {
             EXPECT_EQ(model.interpolated_contacts(), 2 * model.balls());
         }
-        EXPECT_LT(model.interpolation_force_error(), 1e-10);
+        EXPECT_LE(model.interpolation_force_error(), c.interpolation_tol);
     }
 }
 
 TEST(ContactInterpolant, MatchesTheLawInsideAndFallsBackOutside) {
-    const BearingConfig cfg = reference();
+    const BearingConfig cfg = reference({"contact.model=ehl-fit"});
     const double alpha = 0.2;
     const auto law = make_contact_law(cfg, contact_hertz_geometry(cfg.geometry, cfg.materials, true, alpha));
     const double us = sum_velocity(cfg.geometry, rpm_to_rad_s(6000.0), alpha);
     const double d0 = 1.5e-6;
     const ContactInterpolant t(*law, us, d0);
-    EXPECT_LT(t.force_error(), 1e-11);
+    EXPECT_LE(t.force_error(), ContactInterpolantOptions{}.force_tolerance);
     double worst_f = 0.0, worst_k = 0.0, worst_c = 0.0;
     for (int i = 0; i <= 1000; ++i) {
         const double d =
@@ -98,7 +105,7 @@ TEST(ContactInterpolant, MatchesTheLawInsideAndFallsBackOutside) {
         worst_k = std::max(worst_k, std::fabs(a.stiffness - e.stiffness) / e.stiffness);
         worst_c = std::max(worst_c, std::fabs(a.damping - e.damping) / e.damping);
     }
-    EXPECT_LT(worst_f, 1e-10);
+    EXPECT_LT(worst_f, 2e-10); // off the verified midpoints
     EXPECT_LT(worst_k, 1e-5);
     EXPECT_LT(worst_c, 1e-7);
     // Outside the grid: the exact law.
