@@ -1,13 +1,9 @@
 #include "ehl_tables/sweep_mpi.hpp"
 
-#include "ehl_tables/sweep_journal.hpp"
-#include "ehl_tables/sweep_runner.hpp"
-
 #include "common/error.hpp"
 #include "common/output.hpp"
-
-#include <mpi.h>
-#include <unistd.h>
+#include "ehl_tables/sweep_journal.hpp"
+#include "ehl_tables/sweep_runner.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -15,9 +11,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <mpi.h>
 #include <mutex>
 #include <set>
 #include <thread>
+#include <unistd.h>
 
 namespace ehl {
 
@@ -100,8 +98,10 @@ public:
         const double el = std::chrono::duration<double>(now - t0_).count();
         const double rate = el > 0 ? (done_ - start_done_) / el : 0.0;
         const double eta = rate > 0 ? (total_ - done_) / rate : 0.0;
-        std::fprintf(stderr, "%ssweep: %zu/%zu done, %zu failed, %.1f cases/min, elapsed %.0f s, ETA %.0f s%s",
-                     tty_ ? "\r" : "", done_, total_, failed_, 60.0 * rate, el, eta, tty_ && done_ < total_ ? "" : "\n");
+        std::fprintf(stderr,
+                     "%ssweep: %zu/%zu done, %zu failed, %.1f cases/min, elapsed %.0f s, ETA %.0f s%s",
+                     tty_ ? "\r" : "", done_, total_, failed_, 60.0 * rate, el, eta,
+                     tty_ && done_ < total_ ? "" : "\n");
         std::fflush(stderr);
     }
 
@@ -159,7 +159,8 @@ void serve(int size, Queue& q, Progress& progress) {
     }
 }
 
-void work_remotely(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, SweepJournal& j, KillSwitch& kill) {
+void work_remotely(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, SweepJournal& j,
+                   KillSwitch& kill) {
     long long msg[2] = {-1, 0};
     for (;;) {
         MPI_Send(msg, 2, MPI_LONG_LONG, 0, tag_request, MPI_COMM_WORLD);
@@ -191,13 +192,31 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
             if (o.out.empty()) throw common::Error("--out: a table path is required");
             cfg = load_sweep_config(o.config, o.overrides);
             const std::filesystem::path out(o.out);
-            const std::filesystem::path dir = out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();
+            const std::filesystem::path dir =
+                out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();
             common::ensure_output_directory(dir);
             common::write_text_atomic(common::temporary_path_for(out).string() + ".probe", "probe\n");
             std::filesystem::remove(common::temporary_path_for(out).string() + ".probe");
+            std::vector<CaseRecord> seed;
+            if (!o.stiffness_from.empty()) {
+                if (o.resume)
+                    throw common::Error(
+                        "--stiffness-from is for a new sweep; --resume continues from the journal");
+                seed = stiffness_records_from_table(cfg, common::EhlTable::read(o.stiffness_from),
+                                                    o.stiffness_from);
+            }
             SweepJournal j = o.resume ? SweepJournal::resume(out, cfg) : SweepJournal::create(out, cfg);
+            if (!seed.empty()) { // journaled like finished cases, so a killed damping run resumes normally
+                j.open_part(-1);
+                for (const CaseRecord& r : seed)
+                    j.append(r);
+                j.close_part();
+                std::fprintf(stderr, "sweep: %zu stiffness cases taken from %s\n", seed.size(),
+                             o.stiffness_from.c_str());
+            }
             std::set<std::size_t> done;
-            for (const CaseRecord& r : j.read_all()) done.insert(r.spec.index);
+            for (const CaseRecord& r : j.read_all())
+                done.insert(r.spec.index);
             already = done.size();
             for (std::size_t i = 0; i < cfg.cases(); ++i)
                 if (!done.count(i)) pending.push_back(i);
@@ -217,7 +236,9 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
     KillSwitch kill(rank);
 
     if (rank == 0) {
-        std::fprintf(stderr, "sweep: %zu cases (%zu M x %zu L x %zu kappa), %zu already journaled, %zu to run on %d rank%s, grids %s\n",
+        std::fprintf(stderr,
+                     "sweep: %zu cases (%zu M x %zu L x %zu kappa), %zu already journaled, %zu to run on %d "
+                     "rank%s, grids %s\n",
                      cfg.cases(), cfg.M.size(), cfg.L.size(), cfg.kappa.size(), already, pending.size(), size,
                      size > 1 ? "s" : "", cfg.grid_rule().c_str());
         Progress progress(cfg.cases(), already);
@@ -227,7 +248,8 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
             try {
                 work_locally(cfg, cases, queue, journal, &progress, kill);
             } catch (...) {
-                std::fprintf(stderr, "sweep: rank 0 failed; aborting the job (finished cases are journaled)\n");
+                std::fprintf(stderr,
+                             "sweep: rank 0 failed; aborting the job (finished cases are journaled)\n");
                 MPI_Abort(MPI_COMM_WORLD, 1);
             }
             master.join();
@@ -241,7 +263,9 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
         try {
             work_remotely(cfg, cases, journal, kill);
         } catch (const std::exception& e) {
-            std::fprintf(stderr, "sweep: rank %d failed: %s; aborting the job (finished cases are journaled)\n", rank, e.what());
+            std::fprintf(stderr,
+                         "sweep: rank %d failed: %s; aborting the job (finished cases are journaled)\n", rank,
+                         e.what());
             MPI_Abort(MPI_COMM_WORLD, 1);
         }
     }

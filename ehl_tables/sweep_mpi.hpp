@@ -17,6 +17,7 @@ struct SweepOptions {
     std::vector<std::string> overrides; ///< --set key=value
     std::string out;                    ///< table path (.h5)
     bool resume = false;                ///< continue an interrupted sweep from its journal
+    std::string stiffness_from; ///< finished table whose stiffness cases are reused (a damping-only run)
 };
 
 /// Runs or resumes the sweep on all ranks of MPI_COMM_WORLD (a single process without mpirun). Returns

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <map>
+#include <sstream>
 
 namespace ehl {
 
@@ -159,6 +161,60 @@ CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec) {
     return r;
 }
 
+namespace {
+/// "M = .., L = .., kappa = ..: " of a failure line (the same text assemble_table writes).
+std::string failure_key(const CaseSpec& c) {
+    return "M = " + common::format_value(c.M) + ", L = " + common::format_value(c.L) +
+           ", kappa = " + common::format_value(c.kappa) + ": ";
+}
+} // namespace
+
+std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, const common::EhlTable& tab,
+                                                     const std::string& source) {
+    std::string stiffness_config = cfg.effective_toml;
+    const auto at = stiffness_config.find("\n[damping]\n");
+    if (at != std::string::npos) stiffness_config.resize(at);
+    if (tab.meta.sweep_config != stiffness_config)
+        throw common::Error("--stiffness-from " + source +
+                            ": the table was made with a different sweep config (axes or solver settings); "
+                            "its stored config text must equal this config without [damping]");
+    if (tab.M() != cfg.M || tab.L() != cfg.L || tab.kappa() != cfg.kappa)
+        throw common::Error("--stiffness-from " + source + ": axes differ from the sweep config");
+    // failure reasons by case: "<key><status> (<reason>)"
+    std::map<std::string, std::string> reasons;
+    std::istringstream lines(tab.meta.failures);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("damping: ", 0) == 0) continue;
+        const auto colon = line.find(": ");
+        const auto open = line.find(" (", colon);
+        if (colon == std::string::npos || open == std::string::npos || line.back() != ')') continue;
+        reasons[line.substr(0, colon + 2)] = line.substr(open + 2, line.size() - open - 3);
+    }
+    std::vector<CaseRecord> out;
+    for (const CaseSpec& c : enumerate_cases(cfg)) {
+        if (c.kind != CaseKind::stiffness) continue;
+        const std::size_t i = c.table_index;
+        if (tab.status[i] == static_cast<std::int32_t>(t::CaseStatus::not_computed))
+            continue; // an incomplete table: the sweep computes the missing cases
+        CaseRecord r;
+        r.spec = c;
+        r.status = tab.status[i];
+        r.delta_inf = tab.delta_inf[i];
+        r.hc = tab.hc[i];
+        r.hmin = tab.hmin[i];
+        r.pmax = tab.pmax[i];
+        r.residual = tab.residual[i];
+        r.wall_s = tab.wall_s[i];
+        r.attempts = 1;
+        if (r.status != static_cast<std::int32_t>(t::CaseStatus::converged)) {
+            const auto it = reasons.find(failure_key(c));
+            r.reason = it != reasons.end() ? it->second : "";
+        }
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
 common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRecord>& records) {
     common::EhlTable tab(cfg.M, cfg.L, cfg.kappa);
     if (cfg.damping.enabled) {
@@ -210,10 +266,8 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
     for (const CaseRecord& r : records)
         if (r.status != static_cast<std::int32_t>(t::CaseStatus::converged))
             m.failures += std::string(r.spec.kind == CaseKind::damping ? "damping: " : "") +
-                          "M = " + common::format_value(r.spec.M) +
-                          ", L = " + common::format_value(r.spec.L) +
-                          ", kappa = " + common::format_value(r.spec.kappa) + ": " +
-                          t::to_string(static_cast<t::CaseStatus>(r.status)) + " (" + r.reason + ")\n";
+                          failure_key(r.spec) + t::to_string(static_cast<t::CaseStatus>(r.status)) + " (" +
+                          r.reason + ")\n";
     return tab;
 }
 

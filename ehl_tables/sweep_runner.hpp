@@ -54,6 +54,14 @@ std::vector<std::size_t> schedule_order(const SweepConfig& cfg, const std::vecto
 /// ehl::estimate_damping with the [damping] settings (deterministic too).
 CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec);
 
+/// The stiffness records of a finished table made by a sweep with the same axes and solver settings (the
+/// config text without its [damping] section equal to cfg's), for a sweep that adds damping to it
+/// (`ehl_tables sweep --stiffness-from`): status, Delta_inf, hc, hmin, pmax, residual, wall time and the
+/// failure reasons, so that assemble_table reproduces the stiffness section exactly. Throws common::Error
+/// naming `source` if the table was made with different settings.
+std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, const common::EhlTable& table,
+                                                     const std::string& source);
+
 /// The table of a sweep from its records (missing cases stay not_computed).
 common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRecord>& records);
 

@@ -41,6 +41,11 @@ TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
         ->required();
     s.sweep_cmd->add_flag("--resume", s.sweep.resume, "continue an interrupted sweep from its journal");
     s.sweep_cmd
+        ->add_option("--stiffness-from", s.sweep.stiffness_from,
+                     "reuse the stiffness cases of this finished table (made with the same config without "
+                     "[damping]) and compute only the damping jobs; may equal --out")
+        ->check(CLI::ExistingFile);
+    s.sweep_cmd
         ->add_option("--set", s.sweep.overrides, "override a config key: --set solver.grid=65 (repeatable)")
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

@@ -38,13 +38,15 @@ struct TransientProblem {
     int max_cycles_per_step = 40;     ///< FAS cycles per time step before the step counts as unconverged [-]
     double tol_residual = 1e-3; ///< per step: mean |Reynolds residual| [-] (dominated by the free-boundary
                                 ///< nodes; C changes by < 0.1 % between 1e-2 and 1e-4 at M = 200, L = 10)
-    double tol_force = 1e-6;    ///< per step: |load-equation residual| [-]
+    double tol_force = 1e-5;    ///< per step: |load-equation residual| [-] (the FAS cycles stagnate at
+                             ///< 1e-6..6e-6 for M >= 100 on 65^2/129^2; 1e-5 is < 1 % of the damping force C
+                             ///< V of a lift-0.05 release for C >= 0.002)
     double tol_delta = 1e-6; ///< per step: |Delta change| of the last cycle times (4/(Omega^2 dT^2) + 1.5),
                              ///< the force it stands for: Newmark turns a Delta error e into an
                              ///< acceleration error 4 e/dT^2, so the tolerance on Delta scales with dT^2 [-]
     double tol_residual_steady = 5e-5; ///< steady start, held film and spring points: mean |residual| [-]
                                        ///< (the steady solver's own tolerance; force and Delta are tightened)
-    double tol_force_steady = 1e-6;    ///< same: |1 - (3/(2 pi)) int P| [-] (Delta_inf to ~1e-6)
+    double tol_force_steady = 1e-5;    ///< same: |1 - (3/(2 pi)) int P| [-] (Delta_inf to ~1e-5/(dF/dDelta))
     double tol_delta_steady = 1e-7;    ///< same: |Delta change| per cycle [-]
     int coarse_iterations = 30;        ///< relaxation sweeps on the coarsest grid per cycle [-]
     double omega_gs = 0.8; ///< Gauss-Seidel under-relaxation of the time steps (steady start: steady.relax);

@@ -2,7 +2,8 @@
 # Damping section of the sweep (issue 6; CTest label mpi): a tiny table with [damping] computed on 1 rank,
 # then killed (SIGKILL) after its two damping jobs and resumed on 2 MPI ranks; both tables must hold identical
 # stiffness and damping results (C, status, numerical_error, fit_rms). A stiffness-only config must keep the
-# journal fingerprint of earlier versions (the [damping] section is left out of it when disabled).
+# journal fingerprint of earlier versions (the [damping] section is left out of it when disabled); damping
+# added to a finished stiffness table with --stiffness-from gives the same table.
 # usage: sweep_damping_test.sh <ehl_tables> <workdir>
 set -euo pipefail
 exe="$1"
@@ -72,4 +73,17 @@ if "[damping]" in cfg:
     sys.exit("stiffness-only config text records [damping]")
 print("stiffness-only table: no damping section, config text without [damping]")
 PY
+echo "== damping added to the finished stiffness table (--stiffness-from, written in place)"
+cp "$work/stiff.h5" "$work/added.h5"
+"$exe" sweep "$work/damp.toml" --out "$work/added.h5" --stiffness-from "$work/added.h5" 2>&1 | tee "$work/added.log"
+grep -q "4 stiffness cases taken from" "$work/added.log" || { echo "the stiffness cases were not reused"; exit 1; }
+compare "$work/one.h5" "$work/added.h5"
+echo "== --stiffness-from refuses a table of other solver settings"
+sed 's/^grid = 33/grid = 65/' "$work/damp.toml" > "$work/damp65.toml"
+set +e
+"$exe" sweep "$work/damp65.toml" --out "$work/bad.h5" --stiffness-from "$work/stiff.h5" 2> "$work/bad.log"
+rc=$?
+set -e
+test $rc -ne 0 && grep -q "stiffness-from" "$work/bad.log" && test ! -e "$work/bad.h5" ||
+    { echo "a mismatched --stiffness-from table was not refused cleanly"; cat "$work/bad.log"; exit 1; }
 echo "sweep_damping_test: passed"

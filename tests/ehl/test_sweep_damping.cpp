@@ -184,3 +184,48 @@ TEST(SweepDamping, TableFieldUsesOnlyValidDampingValues) {
     EXPECT_NE(g.flags & common::contact_flag_table_gap, 0u);
     EXPECT_EQ(C.evaluate(20.0, 2.5, 1.0).flags & common::contact_flag_table_gap, 0u);
 }
+
+TEST(SweepDamping, StiffnessFromAFinishedTableIsReproducedExactly) {
+    // `ehl_tables sweep --stiffness-from`: a damping run reuses a finished stiffness table; the stiffness
+    // section (values, status, failure reasons) of the combined table equals the original one
+    const SweepConfig plain = parse_sweep_config(axes, "s");
+    std::vector<CaseRecord> recs;
+    for (const CaseSpec& j : enumerate_cases(plain)) {
+        CaseRecord r;
+        r.spec = j;
+        r.status =
+            j.table_index % 5 == 3 ? static_cast<std::int32_t>(common::table::CaseStatus::max_cycles) : 0;
+        r.reason = r.status ? "stagnated (case " + std::to_string(j.table_index) + ")" : "";
+        r.delta_inf = 0.1 + 1e-3 * j.table_index;
+        r.hc = 0.2 + 1e-3 * j.table_index;
+        r.hmin = 0.15;
+        r.pmax = 1.1;
+        r.residual = 1e-6 * (1 + j.table_index);
+        r.wall_s = 0.5 * j.table_index;
+        recs.push_back(r);
+    }
+    const common::EhlTable original = assemble_table(plain, recs);
+    const SweepConfig with_damping =
+        parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [1.0]\n", "s");
+    const std::vector<CaseRecord> seed = stiffness_records_from_table(with_damping, original, "t.h5");
+    ASSERT_EQ(seed.size(), original.size());
+    const common::EhlTable combined = assemble_table(with_damping, seed);
+    EXPECT_EQ(combined.delta_inf, original.delta_inf);
+    EXPECT_EQ(combined.hc, original.hc);
+    EXPECT_EQ(combined.residual, original.residual);
+    EXPECT_EQ(combined.wall_s, original.wall_s);
+    EXPECT_EQ(combined.status, original.status);
+    EXPECT_EQ(combined.meta.failures, original.meta.failures);
+    EXPECT_NE(original.meta.failures.find("stagnated (case 3)"), std::string::npos);
+    // a table made with other solver settings is refused, naming the option and the file
+    const SweepConfig other = parse_sweep_config(
+        "[axes]\nM = [10.0, 20.0, 40.0]\nL = [2.5, 10.0]\nkappa = [0.5, 1.0]\n[solver]\ngrid = 65\n"
+        "[damping]\nenabled = true\n",
+        "s");
+    try {
+        stiffness_records_from_table(other, original, "t.h5");
+        FAIL() << "a table of another grid was accepted";
+    } catch (const common::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("--stiffness-from t.h5"), std::string::npos) << e.what();
+    }
+}
