@@ -178,6 +178,16 @@ void work_remotely(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, S
 } // namespace
 
 int run_sweep(int argc, char** argv, const SweepOptions& o) {
+    // Bad command lines and configs fail before MPI starts (fast, and without an MPI runtime at all); under
+    // mpirun only the first rank reports (the launcher's rank variables are read for that alone).
+    try {
+        if (o.out.empty()) throw common::Error("--out: a table path is required");
+        (void)load_sweep_config(o.config, o.overrides);
+    } catch (const common::Error&) {
+        for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+            if (const char* r = std::getenv(v); r != nullptr && std::string(r) != "0") return 1;
+        throw;
+    }
     MpiSession mpi(argc, argv);
     const int rank = mpi.rank();
     const int size = mpi.size();

@@ -7,6 +7,7 @@
                                                      and a map of H): film modulations travelling through
   ehl_plot_transient.py fig8 <fig8.jsonl> <out.png>  Figure 8: C vs M per L (points with their estimated
                                                      numerical part as error bars) against eq 11
+  ehl_plot_transient.py fig8 <table.h5> <out.png>    the same from a table's /damping section (kappa = 1)
 
 Inputs are written by `ehl_tables transient --out run.h5` and `--json` (scripts/ehl_damping_validate.sh).
 """
@@ -100,12 +101,31 @@ def eq11(M, L):
     return (0.98 - L / 60.0) * M ** (-0.83 - L / 125.0)
 
 
+def table_rows(path, kappa=1.0):
+    """Damping points of an ehl_tables table (/damping/*, status 0 converged, 4 flagged) as run-like rows."""
+    f = h5py.File(path, "r")
+    M, L, k = (f["/axes/" + n][()] for n in ("M", "L", "kappa"))
+    ik = int(np.argmin(abs(k - kappa)))
+    C, st, err = (f["/damping/" + n][()][ik] for n in ("C", "status", "numerical_error"))
+    rows = []
+    for iL in range(len(L)):
+        for iM in range(len(M)):
+            if st[iL, iM] in (0, 4):
+                rows.append({"M": float(M[iM]), "L": float(L[iL]), "C": float(C[iL, iM]), "converged": True,
+                             "numerical_error": float(err[iL, iM]), "status": "flagged" if st[iL, iM] == 4
+                             else "converged", "C_extrapolated": float(C[iL, iM] - err[iL, iM])})
+    return rows
+
+
 def fig8(path, out):
-    rows = [json.loads(line) for line in open(path) if line.strip()]
+    if path.endswith(".h5"):
+        rows = table_rows(path)
+    else:
+        rows = [json.loads(line) for line in open(path) if line.strip()]
     rows = [r for r in rows if "C" in r and r.get("converged")]
     fig, ax = plt.subplots(figsize=(7.5, 5))
     Ls = sorted({r["L"] for r in rows})
-    marks = {0.0: "+", 1.0: "*", 2.5: "D", 5.0: "^", 10.0: "s", 25.0: "x"}
+    marks = {0.0: "+", 1.0: "*", 2.5: "D", 5.0: "^", 7.5: "v", 10.0: "s", 25.0: "x"}
     Mline = np.logspace(np.log10(15), np.log10(700), 100)
     for i, L in enumerate(Ls):
         c = "C%d" % i
