@@ -1,15 +1,28 @@
 #!/usr/bin/env bash
 # Regenerates the shipped default EHL table configs/tables/ehl_default.h5 from configs/sweep_default.toml
-# with the sweep itself. usage: scripts/make_default_table.sh [ranks] [--resume]
-# (ranks default: number of cores). An interrupted run resumes with --resume.
+# with the sweep itself (stiffness cases and the kappa = 1 damping section).
+# usage: scripts/make_default_table.sh [ranks] [--resume | --damping-only]
+#   ranks          MPI ranks (default: number of cores)
+#   --resume       continue an interrupted run from its journal
+#   --damping-only keep the stiffness cases of the existing table and compute only the damping jobs
+#                  (ehl_tables sweep --stiffness-from; the [solver]/[axes] settings must be unchanged)
+# Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs) 2060 s, 2 ranks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ranks="${1:-$(nproc)}"
-shift || true
+ranks="$(nproc)"
+if [ $# -gt 0 ] && [[ "$1" =~ ^[0-9]+$ ]]; then ranks="$1"; shift; fi
+extra=()
+for a in "$@"; do
+    case "$a" in
+        --resume) extra+=(--resume) ;;
+        --damping-only) extra+=(--stiffness-from configs/tables/ehl_default.h5) ;;
+        *) echo "make_default_table: unknown argument '$a'" >&2; exit 2 ;;
+    esac
+done
 ./scripts/build.sh release
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 start=$(date +%s)
 mpirun -n "$ranks" --oversubscribe ./build/release/ehl_tables/ehl_tables sweep configs/sweep_default.toml \
-    --out configs/tables/ehl_default.h5 "$@"
+    --out configs/tables/ehl_default.h5 "${extra[@]}"
 echo "make_default_table: $(( $(date +%s) - start )) s on $ranks ranks"
 ./build/release/ehl_tables/ehl_tables info configs/tables/ehl_default.h5

@@ -75,6 +75,7 @@ TEST(EhlTransient, SteadySolutionIsAFixedPoint) {
     // keep the converged steady state
     TransientProblem p = coarse_case(5.13, 1.0);
     p.lift = 0.0;
+    p.tol_force = p.tol_force_steady = 1e-6; // tighter than the defaults: the bounds below are set by them
     const TransientResult r = run_transient(p);
     ASSERT_TRUE(r.converged) << r.reason;
     ASSERT_EQ(r.steps, 11);
