@@ -78,12 +78,12 @@ std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alp
     const auto law = make_contact_law(lub_cfg, g);
     const common::DryHertzLaw dry(g);
     const double us = sum_velocity(cfg.geometry, rpm_to_rad_s(rpm), alpha);
-    // From the approach at 1 % of the load (deep in the film) to that at 3 x the load.
-    const double d0 = law->approach_from_load(0.01 * Q, us);
-    const double d1 = law->approach_from_load(3.0 * Q, us);
+    // Loads log-spaced from 1 % of the load (deep in the film) to 3 x the load: the points cluster where
+    // the stiffness changes (the film-to-Hertz transition), not in the thick-film tail.
     std::vector<StiffnessPoint> v;
     for (int i = 0; i < points; ++i) {
-        const double d = d0 + (d1 - d0) * i / (points - 1);
+        const double q = 0.01 * Q * std::pow(300.0, static_cast<double>(i) / (points - 1));
+        const double d = law->approach_from_load(q, us);
         const common::ContactResponse e = law->evaluate(d, 0.0, us);
         const common::ContactResponse h = dry.evaluate(d, 0.0, us);
         v.push_back({rpm, d, e.force, e.stiffness, h.force, h.stiffness, e.L});

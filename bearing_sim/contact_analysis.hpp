@@ -59,7 +59,7 @@ struct StiffnessPoint {
 };
 
 /// Stiffness of the inner contact vs approach at a speed, EHL (the configured law; the fits for dry
-/// configs) and dry Hertz, from the approach at 1 % of Q to that at 3 Q (paper Figure 5).
+/// configs) and dry Hertz, at loads log-spaced from 1 % of Q to 3 Q (paper Figure 5).
 std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alpha, double Q, double rpm,
                                             int points);
 

@@ -11,6 +11,12 @@ static_assert(std::is_same_v<hid_t, std::int64_t>, "hid_t must be 64-bit (HDF5 >
 
 namespace {
 
+/// Largest dataset this reader accepts [elements]: tables are ~1e6 values; a corrupt header claiming more
+/// must not make the reader (or HDF5's type-conversion and chunk buffers) allocate gigabytes.
+constexpr hssize_t max_elements = hssize_t{1} << 26;
+/// Largest text dataset [bytes].
+constexpr std::size_t max_text_bytes = std::size_t{64} << 20;
+
 /// Silences HDF5's own error printing once: the wrapper reports errors itself.
 void quiet_hdf5() {
     static const bool done = [] {
@@ -183,16 +189,39 @@ void File::write(const std::string& path, std::span<const std::int64_t> data,
 
 void File::write_text(const std::string& path, const std::string& text) {
     create_group(parent_of(path));
-    if (exists(path) && H5Ldelete(h_.get(), path.c_str(), H5P_DEFAULT) < 0) fail(path, "cannot replace dataset");
+    if (exists(path) && H5Ldelete(h_.get(), path.c_str(), H5P_DEFAULT) < 0)
+        fail(path, "cannot replace dataset");
     Handle type(H5Tcopy(H5T_C_S1));
     if (!type.valid() || H5Tset_size(type.get(), text.empty() ? 1 : text.size()) < 0 ||
         H5Tset_strpad(type.get(), H5T_STR_NULLPAD) < 0 || H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0)
         fail(path, "cannot build string type");
     Handle space(H5Screate(H5S_SCALAR));
-    Handle ds(H5Dcreate2(h_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    Handle ds(
+        H5Dcreate2(h_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
     const char zero = '\0';
-    if (!ds.valid() || H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.empty() ? &zero : text.data()) < 0)
+    if (!ds.valid() ||
+        H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.empty() ? &zero : text.data()) < 0)
         fail(path, "cannot write text dataset");
+}
+
+void File::check_storage(const std::string& path, std::int64_t dataset, bool single_element) const {
+    // Layouts this program writes (contiguous; compact from other writers): no chunk or filter buffers
+    // sized by the file's own (possibly corrupt) header.
+    Handle dcpl(H5Dget_create_plist(dataset));
+    if (!dcpl.valid()) fail(path, "cannot read the dataset creation properties");
+    const H5D_layout_t layout = H5Pget_layout(dcpl.get());
+    if (layout != H5D_CONTIGUOUS && layout != H5D_COMPACT)
+        fail(path,
+             "unsupported storage layout (chunked or virtual datasets are not written by this program)");
+    Handle space(H5Dget_space(dataset));
+    if (!space.valid()) fail(path, "cannot read dataspace");
+    const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+    if (n < 0) fail(path, "cannot read the number of elements");
+    if (single_element && n != 1)
+        fail(path, "text dataset with " + std::to_string(n) + " elements (expected 1)");
+    if (n > max_elements)
+        fail(path,
+             std::to_string(n) + " elements exceed the reader's limit of " + std::to_string(max_elements));
 }
 
 std::string File::read_text(const std::string& path) const {
@@ -200,6 +229,7 @@ std::string File::read_text(const std::string& path) const {
     if (H5Iget_type(ds.get()) != H5I_DATASET) fail(path, "not a dataset");
     Handle type(H5Dget_type(ds.get()));
     if (!type.valid() || H5Tget_class(type.get()) != H5T_STRING) fail(path, "dataset is not text");
+    check_storage(path, ds.get(), true);
     if (H5Tis_variable_str(type.get()) > 0) {
         char* buf = nullptr;
         Handle mem(H5Tcopy(H5T_C_S1));
@@ -212,6 +242,8 @@ std::string File::read_text(const std::string& path) const {
         return t;
     }
     const std::size_t n = H5Tget_size(type.get());
+    if (n > max_text_bytes)
+        fail(path, "text dataset of " + std::to_string(n) + " bytes exceeds the reader's limit");
     std::string t(n, '\0');
     if (n > 0 && H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, t.data()) < 0)
         fail(path, "cannot read text dataset (truncated or corrupt file?)");
@@ -241,6 +273,9 @@ void File::read_raw(const std::string& path, std::int64_t mem_type, std::int64_t
     if (!type.valid()) fail(path, "cannot read datatype");
     if (H5Tget_class(type.get()) != static_cast<H5T_class_t>(class_id))
         fail(path, class_id == H5T_FLOAT ? "dataset is not floating point" : "dataset is not integer");
+    if (H5Tget_size(type.get()) == 0 || H5Tget_size(type.get()) > 16)
+        fail(path, "element size " + std::to_string(H5Tget_size(type.get())) + " bytes is not a number type");
+    check_storage(path, ds.get(), false);
     if (count > 0 && H5Dread(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
         fail(path, "cannot read dataset (truncated or corrupt file?)");
 }
@@ -250,8 +285,12 @@ Array<T> File::read_array(const std::string& path, std::int64_t mem_type, std::i
     Array<T> a;
     a.dims = dims(path);
     std::size_t n = 1;
-    for (auto d : a.dims)
+    for (auto d : a.dims) {
+        if (d != 0 && n > static_cast<std::size_t>(max_elements) / d)
+            fail(path,
+                 "dimensions exceed the reader's limit of " + std::to_string(max_elements) + " elements");
         n *= d;
+    }
     a.data.resize(n);
     read_raw(path, mem_type, class_id, a.data.data(), n);
     return a;
@@ -378,6 +417,8 @@ std::string File::attribute_string(const std::string& path, const std::string& n
         return s;
     }
     const std::size_t n = H5Tget_size(type.get());
+    if (n > max_text_bytes)
+        fail(path, "text dataset of " + std::to_string(n) + " bytes exceeds the reader's limit");
     std::string s(n, '\0');
     if (n > 0 && H5Aread(a.get(), type.get(), s.data()) < 0) fail(path + "@" + name, "cannot read attribute");
     const auto end = s.find('\0');

@@ -95,6 +95,9 @@ private:
     File(Handle h, std::filesystem::path p) : h_(std::move(h)), path_(std::move(p)) {}
     [[noreturn]] void fail(const std::string& object, const std::string& what) const;
     Handle open_object(const std::string& path) const;
+    /// Refuses datasets whose reading would let a corrupt header size the buffers: layouts other than
+    /// contiguous/compact, more than the reader's element limit, or (text) more than one element.
+    void check_storage(const std::string& path, std::int64_t dataset, bool single_element) const;
     void write_raw(const std::string& path, std::int64_t mem_type, const void* data, std::size_t count,
                    const std::vector<std::size_t>& dims);
     void read_raw(const std::string& path, std::int64_t mem_type, std::int64_t class_id, void* out,

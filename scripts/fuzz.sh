@@ -17,6 +17,6 @@ for h in config table; do
     mkdir -p "$work"
     cp -n tests/fuzz/corpus/$h/* "$work/" 2> /dev/null || true
     start=$(date +%s)
-    ./build/fuzz/tests/fuzz/fuzz_$h -runs="$runs" -max_len=65536 -timeout=20 "$work" 2>&1 | tail -n 3
+    ./build/fuzz/tests/fuzz/fuzz_$h -runs="$runs" -max_len=65536 -timeout=20 -artifact_prefix=build/fuzz/ "$work" 2>&1 | tail -n 3
     echo "fuzz_$h: $runs inputs without a crash in $(( $(date +%s) - start )) s"
 done

@@ -78,6 +78,10 @@ def fig5(contact, out):
                 label=f"EHL, {rpm:g} rpm (L = {s['L'][0]:.1f})")
     s = a[a["speed_rpm"] == a["speed_rpm"][0]]
     ax.plot(s["approach_m"] * 1e6, s["stiffness_dry_N_per_m"] / 1e6, "k--", label="dry (Hertz)")
+    # the paper's window: negative approaches (film thicker than the elastic approach) down to about the
+    # largest positive one; at vanishing load the EHL approach goes far negative (thick film) with ~0 stiffness
+    amax = float(np.max(a["approach_m"])) * 1e6
+    ax.set_xlim(-1.5 * amax, 1.05 * amax)
     ax.set_xlabel("approach [um]")
     ax.set_ylabel("contact stiffness [N/um]")
     ax.set_title("Figure 5: 6202 inner-contact stiffness, EHL vs dry")
