@@ -14,6 +14,7 @@ add_library(common
   output.cpp
   interpolation.cpp
   ehl_table.cpp
+  table_seal.cpp
   table_interpolator.cpp
   table_contact_law.cpp
   ${EHLB_VERSION_CPP})

@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/output.hpp"
+#include "common/table_seal.hpp"
 
 #include <cmath>
 
@@ -65,6 +66,7 @@ void check_axis(const std::filesystem::path& p, const char* name, const std::vec
 } // namespace
 
 EhlTable EhlTable::read(const std::filesystem::path& path) {
+    verify_table_seal(path); // before HDF5 parses anything
     const h5::File f = h5::File::open(path);
     const std::string where = "table " + path.string();
     if (!f.has_attribute("/", t::attr_format) || f.attribute_string("/", t::attr_format) != t::format_name)
@@ -152,7 +154,7 @@ void EhlTable::write(const std::filesystem::path& path) const {
     };
     TemporaryFile tmp(path);
     {
-        h5::File f = h5::File::create(tmp.path());
+        h5::File f = h5::File::create(tmp.path(), t::seal_block);
         f.set_attribute("/", t::attr_format, t::format_name);
         f.set_attribute("/", t::attr_schema_version, t::schema_version);
         f.set_attribute("/", t::attr_program_version, meta.program_version);
@@ -192,7 +194,8 @@ void EhlTable::write(const std::filesystem::path& path) const {
                         "-1 not computed, 0 converged, 1 max cycles, 2 diverged, 3 invalid input, 4 flagged");
         f.set_attribute("/stiffness", "layout", layout);
         f.write_text(t::failures, meta.failures);
-        f.set_attribute(t::failures, t::attr_meaning, "one line per case that did not converge: M, L, kappa, status, reason");
+        f.set_attribute(t::failures, t::attr_meaning,
+                        "one line per case that did not converge: M, L, kappa, status, reason");
         if (damping) {
             const TableDamping& d = *damping;
             ds(t::damping_C, d.C, "-", "dimensionless damping C = c a u_s K/(4 f R E) (eq 9)");
@@ -204,6 +207,7 @@ void EhlTable::write(const std::filesystem::path& path) const {
             f.set_attribute(t::damping_group, "layout", layout);
         }
     }
+    seal_table_file(tmp.path());
     tmp.commit();
 }
 

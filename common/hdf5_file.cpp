@@ -97,9 +97,13 @@ void File::fail(const std::string& object, const std::string& what) const {
     throw Error("HDF5 file " + path_.string() + ": " + what + (object.empty() ? "" : " (" + object + ")"));
 }
 
-File File::create(const std::filesystem::path& path) {
+File File::create(const std::filesystem::path& path, std::size_t userblock) {
     quiet_hdf5();
-    const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+    if (!fcpl.valid() || (userblock > 0 && H5Pset_userblock(fcpl.get(), userblock) < 0))
+        throw Error("HDF5 file " + path.string() + ": cannot set a user block of " +
+                    std::to_string(userblock) + " bytes");
+    const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT);
     if (id < 0)
         throw Error("HDF5 file " + path.string() +
                     ": cannot create (check the directory exists and is writable)");

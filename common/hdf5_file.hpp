@@ -44,7 +44,8 @@ public:
     enum class Mode { read_only, read_write };
 
     /// Creates (truncating) a file.
-    static File create(const std::filesystem::path& path);
+    /// Creates (truncates) a file; `userblock` bytes [0 or a power of two >= 512] are reserved at its start.
+    static File create(const std::filesystem::path& path, std::size_t userblock = 0);
     /// Opens an existing file; throws if it is missing or not an HDF5 file.
     static File open(const std::filesystem::path& path, Mode mode = Mode::read_only);
 

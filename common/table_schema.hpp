@@ -3,6 +3,7 @@
 /// (issue 5): one definition of dataset paths, attribute names, units and status codes, shared by the
 /// writer and the reader. Arrays are row-major with dimensions (kappa, L, M): M varies fastest.
 
+#include <cstddef>
 #include <cstdint>
 
 namespace common::table {
@@ -11,6 +12,13 @@ namespace common::table {
 inline constexpr std::int64_t schema_version = 1;
 /// Root attribute `format` identifying the file type.
 inline constexpr const char* format_name = "ehl-bearing contact table";
+
+/// Integrity seal: a table file starts with an HDF5 user block of seal_block bytes (ignored by HDF5 and
+/// h5py) holding "<seal_magic>\nbytes <file size>\nfnv1a64 <16 hex digits>\n", the FNV-1a hash of every
+/// byte after the block. Readers verify it before HDF5 parses anything, so a corrupt or truncated table is
+/// a clear error instead of undefined behaviour inside the HDF5 library.
+inline constexpr std::size_t seal_block = 512;
+inline constexpr const char* seal_magic = "EHLB-TABLE-SEAL 1";
 
 // Axes [-], strictly increasing.
 inline constexpr const char* axis_M = "/axes/M";         ///< Moes load parameter M [-]
@@ -49,7 +57,8 @@ inline constexpr const char* attr_z = "z";                       ///< Roelands z
 inline constexpr const char* attr_p0 = "p0";                     ///< Roelands p0 [Pa]
 inline constexpr const char* attr_alpha_ref = "alpha_ref";       ///< closure p_h = alpha_bar/alpha_ref [1/Pa]
 inline constexpr const char* attr_sweep_config = "sweep_config"; ///< full text of the sweep config
-inline constexpr const char* failures = "/stiffness/failures";  ///< text dataset: one line per failed case with its reason
+inline constexpr const char* failures =
+    "/stiffness/failures"; ///< text dataset: one line per failed case with its reason
 // Per-dataset attributes.
 inline constexpr const char* attr_unit = "unit";
 inline constexpr const char* attr_meaning = "meaning";

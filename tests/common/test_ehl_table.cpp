@@ -9,9 +9,11 @@
 #include "common/output.hpp"
 #include "common/table_contact_law.hpp"
 #include "common/table_interpolator.hpp"
+#include "common/table_seal.hpp"
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 
 using namespace common;
@@ -147,33 +149,53 @@ TEST(EhlTable, RefusesNonFiniteConvergedValues) {
 }
 
 TEST(EhlTable, ForeignAndCorruptFilesGiveClearErrors) {
+    auto message = [](const fs::path& p) {
+        try {
+            EhlTable::read(p);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    // an HDF5 file without the seal (foreign or older), then the same sealed: the format check
     const fs::path foreign = temp("foreign.h5");
     {
         h5::File f = h5::File::create(foreign);
         f.write("/x", std::vector<double>{1.0});
     }
-    try {
-        EhlTable::read(foreign);
-        FAIL();
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("not an EHL contact table"), std::string::npos);
+    EXPECT_NE(message(foreign).find("no integrity seal"), std::string::npos) << message(foreign);
+    {
+        h5::File f = h5::File::create(foreign, table::seal_block);
+        f.write("/x", std::vector<double>{1.0});
     }
+    seal_table_file(foreign);
+    EXPECT_NE(message(foreign).find("not an EHL contact table"), std::string::npos) << message(foreign);
+    // a table changed behind the writer's back is refused by the seal; resealed, by the version check
     const fs::path p = temp("version.h5");
     fit_table(6).write(p);
     {
         h5::File f = h5::File::open(p, h5::File::Mode::read_write);
         f.set_attribute("/", table::attr_schema_version, std::int64_t{99});
     }
-    try {
-        EhlTable::read(p);
-        FAIL();
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("schema_version = 99 is not supported"), std::string::npos);
-    }
+    EXPECT_NE(message(p).find("does not match its integrity seal"), std::string::npos) << message(p);
+    seal_table_file(p);
+    EXPECT_NE(message(p).find("schema_version = 99 is not supported"), std::string::npos) << message(p);
+    // truncated, and one flipped byte in the data
     const fs::path cut = temp("cut.h5");
     fit_table(6).write(cut);
-    fs::resize_file(cut, fs::file_size(cut) / 2);
-    EXPECT_THROW(EhlTable::read(cut), Error);
+    const auto size = fs::file_size(cut);
+    fs::resize_file(cut, size / 2);
+    EXPECT_NE(message(cut).find("truncated"), std::string::npos) << message(cut);
+    const fs::path flip = temp("flip.h5");
+    fit_table(6).write(flip);
+    {
+        std::fstream f(flip, std::ios::binary | std::ios::in | std::ios::out);
+        f.seekg(static_cast<std::streamoff>(size - 100));
+        const char c = static_cast<char>(f.get());
+        f.seekp(static_cast<std::streamoff>(size - 100));
+        f.put(static_cast<char>(c ^ 0x10));
+    }
+    EXPECT_NE(message(flip).find("does not match its integrity seal"), std::string::npos) << message(flip);
 }
 
 TEST(TableField, ExactAtNodesAndAccurateBetween) {
