@@ -4,6 +4,7 @@
 #include "common/ehl_table.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/table_contact_law.hpp"
 #include "ehl_tables/sweep_mpi.hpp"
 
 #include <cmath>
@@ -25,6 +26,10 @@ struct TableCommands::State {
     CLI::App* sweep_cmd = nullptr;
     CLI::App* info_cmd = nullptr;
     CLI::App* fit_cmd = nullptr;
+    std::string lookup_path;
+    double lookup_M = 0.0, lookup_L = 0.0, lookup_kappa = 1.0;
+    bool lookup_json = false;
+    CLI::App* lookup_cmd = nullptr;
 };
 
 TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
@@ -60,11 +65,51 @@ TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
     s.fit_cmd->add_option("table", s.fit_path, "table (HDF5)")->required()->check(CLI::ExistingFile);
     s.fit_cmd->add_option("--M-min", s.fit_M_min, "smallest M used in the fits")->capture_default_str();
     s.fit_cmd->add_option("--M-max", s.fit_M_max, "largest M used in the fits")->capture_default_str();
+    s.lookup_cmd = app.add_subcommand(
+        "lookup", "interpolate a table at one (M, L, kappa) as the bearing simulator does: Delta_inf, "
+                  "d Delta_inf/d ln M, the damping C where the table has it, and the flags");
+    s.lookup_cmd->add_option("table", s.lookup_path, "table (HDF5)")->required()->check(CLI::ExistingFile);
+    s.lookup_cmd->add_option("--M", s.lookup_M, "Moes load parameter M [-]")->required();
+    s.lookup_cmd->add_option("--L", s.lookup_L, "Moes lubricant parameter L [-]")->required();
+    s.lookup_cmd->add_option("--kappa", s.lookup_kappa, "ellipticity a/b [-]")->required();
+    s.lookup_cmd->add_flag("--json", s.lookup_json, "print one JSON object");
 }
 
 TableCommands::~TableCommands() = default;
 
 namespace {
+
+int run_lookup(const std::string& path, double M, double L, double kappa, bool json) {
+    common::require_positive("M", M);
+    common::require_non_negative("L", L);
+    common::require_range("kappa", kappa, 0.0, 1.0);
+    const common::EhlTableSource src(path);
+    const common::TableSample d = src.delta_inf().evaluate(M, L, kappa);
+    const common::TableField* C = src.damping();
+    const bool has_C = C != nullptr && C->covers(M, L, kappa);
+    const common::TableSample c = has_C ? C->evaluate(M, L, kappa) : common::TableSample{};
+    if (json) {
+        nlohmann::json j{{"command", "lookup"},
+                         {"table", path},
+                         {"M", M},
+                         {"L", L},
+                         {"kappa", kappa},
+                         {"delta_inf", d.value},
+                         {"ddelta_dlnM", d.dlnM},
+                         {"flags", d.flags},
+                         {"has_C", has_C}};
+        if (has_C) j["C"] = c.value;
+        std::cout << j.dump() << "\n";
+        return 0;
+    }
+    std::printf("M = %.10g, L = %.10g, kappa = %.10g: Delta_inf = %.10g, dDelta_inf/dlnM = %.6g, flags %u\n",
+                M, L, kappa, d.value, d.dlnM, d.flags);
+    if (has_C)
+        std::printf("  C = %.6g (table damping at Omega = %g)\n", c.value, src.table().damping->omega);
+    else
+        std::printf("  C: no valid table value here (the bearing simulator then uses eq 11)\n");
+    return 0;
+}
 
 int run_info(const std::string& path, bool json) {
     const common::EhlTable tab = common::EhlTable::read(path);
@@ -246,6 +291,8 @@ int TableCommands::run(int argc, char** argv) {
     if (*s.sweep_cmd) return run_sweep(argc, argv, s.sweep);
     if (*s.info_cmd) return run_info(s.info_path, s.info_json);
     if (*s.fit_cmd) return run_fit(s.fit_path, s.fit_M_min, s.fit_M_max);
+    if (*s.lookup_cmd)
+        return run_lookup(s.lookup_path, s.lookup_M, s.lookup_L, s.lookup_kappa, s.lookup_json);
     return -1;
 }
 

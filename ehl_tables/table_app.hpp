@@ -1,7 +1,7 @@
 #pragma once
 /// The table commands of ehl_tables (issue 5): `sweep` (MPI-parallel table generation with resume),
 /// `info` (axes, coverage, failures) and `fit` (Delta_inf = 1 - p M^q per (kappa, L) next to the
-/// paper's corrected fits).
+/// paper's corrected fits) and `lookup` (the interpolated values at one point).
 
 #include <CLI/CLI.hpp>
 
