@@ -6,7 +6,8 @@
 #   --quick      coarse grids (steady 129^2, transient 65^2, no error estimates, 13 speeds): a few minutes
 #   --out DIR    output directory (default results/paper, or results/paper_quick with --quick)
 #   --sweep      compute the EHL table with a fresh MPI sweep instead of using configs/tables/ehl_default.h5
-#                (full: configs/sweep_default.toml, hours on 2 cores; quick: a 65^2 sub-sweep, minutes)
+#                (full: configs/sweep_default.toml, ~1.8 h on 2 cores; quick: a 672-case 65^2 sub-sweep,
+#                ~20 cases/min per rank at its start, high-M cases slower)
 #   --build DIR  build directory with the executables (default build/release, built if missing)
 #   --ranks N    MPI ranks of --sweep (default: number of cores)
 #
@@ -28,7 +29,7 @@ while [ $# -gt 0 ]; do
         --out) out="$2"; shift ;;
         --build) build="$2"; shift ;;
         --ranks) ranks="$2"; shift ;;
-        -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "reproduce_paper: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     esac
     shift
