@@ -3,10 +3,9 @@
 #include "common/elliptic.hpp"
 #include "common/error.hpp"
 
-#include <fftw3.h>
-
 #include <cmath>
 #include <cstring>
+#include <fftw3.h>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -35,8 +34,22 @@ std::mutex& plan_mutex() {
     return m;
 }
 
+/// The plans live until exit; then they and FFTW's planner state are released (so leak checkers see a
+/// clean exit).
+struct PlanCache {
+    std::map<std::pair<int, int>, PlanPair> plans;
+    ~PlanCache() {
+        for (auto& [size, p] : plans) {
+            fftw_destroy_plan(p.fwd);
+            fftw_destroy_plan(p.bwd);
+        }
+        fftw_cleanup();
+    }
+};
+
 PlanPair get_plans(int s0, int s1, double* rin, fftw_complex* spec, double* rout) {
-    static std::map<std::pair<int, int>, PlanPair> cache;
+    static PlanCache plan_cache;
+    auto& cache = plan_cache.plans;
     std::lock_guard<std::mutex> lock(plan_mutex());
     auto it = cache.find({s0, s1});
     if (it != cache.end()) return it->second;
@@ -55,7 +68,8 @@ PlanPair get_plans(int s0, int s1, double* rin, fftw_complex* spec, double* rout
 
 double kernel_rectangle_integral(double kappa, double x1, double x2, double y1, double y2) {
     const double u1 = kappa * x1, u2 = kappa * x2;
-    return (antiderivative(u2, y2) - antiderivative(u1, y2) - antiderivative(u2, y1) + antiderivative(u1, y1)) /
+    return (antiderivative(u2, y2) - antiderivative(u1, y2) - antiderivative(u2, y1) +
+            antiderivative(u1, y1)) /
            kappa;
 }
 
@@ -82,13 +96,15 @@ Deformation::Deformation(const Grid& g, double kappa) : grid_(g), kappa_(kappa) 
     std::vector<double> F(static_cast<std::size_t>(cx) * cy);
     for (int b = 0; b < cy; ++b)
         for (int a = 0; a < cx; ++a)
-            F[static_cast<std::size_t>(b) * cx + a] = antiderivative(kappa * (a - 0.5) * g.hx, (b - 0.5) * g.hy);
+            F[static_cast<std::size_t>(b) * cx + a] =
+                antiderivative(kappa * (a - 0.5) * g.hx, (b - 0.5) * g.hy);
     auto Fq = [&](int a, int b) { return F[static_cast<std::size_t>(b) * cx + a]; };
     for (int dj = 0; dj < g.ny; ++dj)
         for (int di = 0; di < g.nx; ++di) {
             // corners (di -+ 1/2, dj -+ 1/2); F is odd in each argument, so the lower corner of
             // offset 0 is F(-1/2) = -F(1/2) (index 1 holds +1/2, index 0 holds -1/2).
-            const double v = (Fq(di + 1, dj + 1) - Fq(di, dj + 1) - Fq(di + 1, dj) + Fq(di, dj)) / kappa * scale_;
+            const double v =
+                (Fq(di + 1, dj + 1) - Fq(di, dj + 1) - Fq(di + 1, dj) + Fq(di, dj)) / kappa * scale_;
             const int rows[2] = {dj, dj == 0 ? -1 : s0_ - dj};
             const int cols[2] = {di, di == 0 ? -1 : s1_ - di};
             for (int r : rows)
@@ -99,7 +115,8 @@ Deformation::Deformation(const Grid& g, double kappa) : grid_(g), kappa_(kappa) 
     fftw_execute_dft_r2c(static_cast<fftw_plan>(plan_fwd_), real_in_, reinterpret_cast<fftw_complex*>(spec_));
     kernel_spec_.assign(spec_, spec_ + ncplx);
     const double inv = 1.0 / static_cast<double>(nreal);
-    for (auto& c : kernel_spec_) c *= inv;
+    for (auto& c : kernel_spec_)
+        c *= inv;
     std::memset(real_in_, 0, nreal * sizeof(double));
 }
 
@@ -119,8 +136,8 @@ Deformation::~Deformation() {
 
 double Deformation::coefficient(int di, int dj) const {
     const double x = di * grid_.hx, y = dj * grid_.hy;
-    return scale_ * kernel_rectangle_integral(kappa_, x - 0.5 * grid_.hx, x + 0.5 * grid_.hx, y - 0.5 * grid_.hy,
-                                              y + 0.5 * grid_.hy);
+    return scale_ * kernel_rectangle_integral(kappa_, x - 0.5 * grid_.hx, x + 0.5 * grid_.hx,
+                                              y - 0.5 * grid_.hy, y + 0.5 * grid_.hy);
 }
 
 void Deformation::apply(const double* P, double* D) {
@@ -129,17 +146,21 @@ void Deformation::apply(const double* P, double* D) {
     for (int j = 1; j < ny - 1; ++j) {
         double* dst = real_in_ + static_cast<std::size_t>(j) * s1_;
         const double* src = P + static_cast<std::size_t>(j) * nx;
-        for (int i = 1; i < nx - 1; ++i) dst[i] = src[i];
+        for (int i = 1; i < nx - 1; ++i)
+            dst[i] = src[i];
     }
     fftw_execute_dft_r2c(static_cast<fftw_plan>(plan_fwd_), real_in_, reinterpret_cast<fftw_complex*>(spec_));
     const std::size_t ncplx = static_cast<std::size_t>(s0_) * (s1_ / 2 + 1);
     const std::complex<double>* ks = kernel_spec_.data();
-    for (std::size_t k = 0; k < ncplx; ++k) spec_[k] *= ks[k];
-    fftw_execute_dft_c2r(static_cast<fftw_plan>(plan_bwd_), reinterpret_cast<fftw_complex*>(spec_), real_out_);
+    for (std::size_t k = 0; k < ncplx; ++k)
+        spec_[k] *= ks[k];
+    fftw_execute_dft_c2r(static_cast<fftw_plan>(plan_bwd_), reinterpret_cast<fftw_complex*>(spec_),
+                         real_out_);
     for (int j = 0; j < ny; ++j) {
         const double* src = real_out_ + static_cast<std::size_t>(j) * s1_;
         double* dst = D + static_cast<std::size_t>(j) * nx;
-        for (int i = 0; i < nx; ++i) dst[i] = src[i];
+        for (int i = 0; i < nx; ++i)
+            dst[i] = src[i];
     }
 }
 
@@ -149,7 +170,8 @@ void Deformation::apply_direct(const double* P, double* D) const {
         for (int i = 0; i < nx; ++i) {
             double s = 0.0;
             for (int jj = 1; jj < ny - 1; ++jj)
-                for (int ii = 1; ii < nx - 1; ++ii) s += coefficient(i - ii, j - jj) * P[jj * nx + ii];
+                for (int ii = 1; ii < nx - 1; ++ii)
+                    s += coefficient(i - ii, j - jj) * P[jj * nx + ii];
             D[j * nx + i] = s;
         }
 }
