@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sweep throughput benchmark (issue 5): the same small sweep (48 converging cases at 65^2) on 1 and 2
+# Sweep throughput benchmark (issue 5): the same small sweep (48 converging cases, grid $GRID, default 129) on 1 and 2
 # ranks; prints cases per minute, the speed-up, and the scheduling overhead per case
 # (wall x ranks - sum of case solve times) / cases, relative to the mean case time.
 # usage: scripts/bench_sweep.sh [ehl_tables]   (run on an otherwise idle machine)
@@ -14,10 +14,11 @@ M = [20.0, 30.0, 50.0, 70.0, 100.0, 150.0]
 L = [2.5, 5.0, 10.0, 15.0]
 kappa = [0.2, 1.0]
 [solver]
-grid = 65
+grid = GRID_VALUE
 [sweep]
 retry = false
 TOML
+sed -i "s/GRID_VALUE/${GRID:-129}/" "$work/bench.toml"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 run() {
     local ranks=$1 out="$work/t$1.h5"
