@@ -138,7 +138,10 @@ int run_contact(const CommonOptions& o) {
                   << " deg (free " << deg(a.dry.free_angle) << " deg), ball load " << a.dry.ball_load
                   << " N, axial shift " << a.dry.axial_shift << " m, axial stiffness "
                   << a.dry.axial_stiffness << " N/m\n\n"
-                  << st.pretty() << "\nLubricated contacts over speed (paper's fits):\n"
+                  << st.pretty() << "\nLubricated contacts over speed (contact law "
+                  << to_string(cfg.contact.model == ContactModel::dry ? ContactModel::ehl_fit
+                                                                      : cfg.contact.model)
+                  << "; C_eq11, c_eq11: the paper's eq 11):\n"
                   << sp.pretty(4);
         if (!a.skipped_speeds.empty())
             std::cout << "(speed 0 rpm: no entrainment, the contacts are dry - see the static table)\n";

@@ -6,6 +6,7 @@ set -euo pipefail
 exe="$1"
 work="$2"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+mountpoint -q "$work/fullfs" 2> /dev/null && umount "$work/fullfs" # left by a killed earlier run
 rm -rf "$work"
 mkdir -p "$work"
 cat > "$work/tiny.toml" <<'TOML'
@@ -88,7 +89,7 @@ echo "== disk full: the journal write fails with a clear error, finished cases s
 full="$work/fullfs"
 mkdir -p "$full"
 if mount -t tmpfs -o size=8k tmpfs "$full" 2> /dev/null; then
-    trap 'umount "$full" 2> /dev/null || true' EXIT
+    trap 'umount "$full" 2> /dev/null || true' EXIT INT TERM
     echo "   real full file system: 8 KiB tmpfs"
     limit=()
 else
