@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sweep throughput benchmark (issue 5): the same small sweep (48 converging cases, grid $GRID, default 129) on 1 and 2
 # ranks; prints cases per minute, the speed-up, and the scheduling overhead per case
-# (wall x ranks - sum of case solve times) / cases, relative to the mean case time.
+# (wall x ranks - sum of case solve times) / cases, relative to the mean case time, with and without the
+# fixed cost of a sweep (measured by the same sweep with one case: MPI start-up, journal, table writing).
 # usage: scripts/bench_sweep.sh [ehl_tables]   (run on an otherwise idle machine)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,25 +20,36 @@ grid = GRID_VALUE
 retry = false
 TOML
 sed -i "s/GRID_VALUE/${GRID:-129}/" "$work/bench.toml"
+# the fixed cost of a sweep (MPI start-up, config, journal, table writing): the same sweep with one case
+sed 's/^M = .*/M = [20.0]/; s/^L = .*/L = [2.5]/; s/^kappa = .*/kappa = [1.0]/' "$work/bench.toml" > "$work/one.toml"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+launch() { # ranks config out
+    if [ "$1" -eq 1 ]; then "$exe" sweep "$2" --out "$3" 2> /dev/null
+    else mpirun -n "$1" --oversubscribe "$exe" sweep "$2" --out "$3" 2> /dev/null; fi
+}
 run() {
     local ranks=$1 out="$work/t$1.h5"
+    local s0=$(date +%s.%N)
+    launch "$ranks" "$work/one.toml" "$work/one$1.h5"
+    local s1=$(date +%s.%N)
     local t0=$(date +%s.%N)
-    if [ "$ranks" -eq 1 ]; then "$exe" sweep "$work/bench.toml" --out "$out" 2> /dev/null
-    else mpirun -n "$ranks" --oversubscribe "$exe" sweep "$work/bench.toml" --out "$out" 2> /dev/null; fi
+    launch "$ranks" "$work/bench.toml" "$out"
     local t1=$(date +%s.%N)
-    /usr/bin/python3 - "$out" "$ranks" "$t0" "$t1" <<'PY'
+    /usr/bin/python3 - "$out" "$ranks" "$t0" "$t1" "$s0" "$s1" "$work/one$1.h5" <<'PY'
 import sys, h5py, numpy as np
 f = h5py.File(sys.argv[1], "r"); ranks = int(sys.argv[2]); wall = float(sys.argv[4]) - float(sys.argv[3])
+one = float(sys.argv[6]) - float(sys.argv[5]) - float(h5py.File(sys.argv[7], "r")["/stiffness/wall_s"][()].sum())
 w = f["/stiffness/wall_s"][()].ravel(); st = f["/stiffness/status"][()].ravel()
 n = w.size; solve = w.sum()
 over = (wall * ranks - solve) / n
+sched = ((wall - one) * ranks - solve) / n
 print(f"{ranks} rank(s): {n} cases ({(st == 0).sum()} converged) in {wall:.2f} s = {60 * n / wall:.1f} cases/min; "
       f"mean case {solve / n:.3f} s; overhead per case {over:.4f} s = {100 * over / (solve / n):.2f} % "
-      f"(includes MPI start-up and table writing)")
-print(f"WALL {wall}")
+      f"(with the fixed cost); fixed cost {one:.2f} s; without it {sched:.4f} s = "
+      f"{100 * sched / (solve / n):.2f} % per case")
+print(f"WALL {wall} {wall - one}")
 PY
 }
-w1=$(run 1 | tee /dev/stderr | sed -n 's/^WALL //p')
-w2=$(run 2 | tee /dev/stderr | sed -n 's/^WALL //p')
-/usr/bin/python3 -c "print(f'speed-up on 2 ranks: {$w1 / $w2:.2f}')"
+r1=$(run 1 | tee /dev/stderr | sed -n 's/^WALL //p')
+r2=$(run 2 | tee /dev/stderr | sed -n 's/^WALL //p')
+/usr/bin/python3 -c "a = '$r1'.split(); b = '$r2'.split(); print(f'speed-up on 2 ranks: {float(a[0]) / float(b[0]):.2f} (wall), {float(a[1]) / float(b[1]):.2f} (without the fixed cost)')"
