@@ -1,5 +1,6 @@
 // Benchmark of the steady EHL solver (issue 3, item 6).
-//   ehl_bench                     : table of wall/CPU time, cycles and work units per solve at 65^2 .. 513^2 for
+//   ehl_bench                     : table of wall/CPU time, cycles and work units per solve at 65^2 .. 513^2
+//   for
 //                                   (M, L) = (200, 10), kappa = 1 and 0.1 (best of `repeats` runs; the first,
 //                                   cold run includes FFTW planning and is reported separately).
 //   ehl_bench M L kappa grid [max_cycles] : one solve, one summary line (diagnostics; EHL_* environment
@@ -22,9 +23,10 @@ double cpu_seconds() {
 }
 
 int benchmark(int repeats, int max_grid) {
-    std::printf("# ehl_bench: steady solve, Roelands + Dowson-Higginson, alpha_ref 2.2e-8, default tolerances\n");
-    std::printf("# %-6s %-5s %-5s %-10s %-9s %-9s %-9s %-7s %-8s %-8s %-9s\n", "kappa", "M", "L", "grid", "cold_s",
-                "wall_s", "cpu_s", "cycles", "work_u", "growth", "Delta");
+    std::printf(
+        "# ehl_bench: steady solve, Roelands + Dowson-Higginson, alpha_ref 2.2e-8, default tolerances\n");
+    std::printf("# %-6s %-5s %-5s %-10s %-9s %-9s %-9s %-7s %-8s %-8s %-9s\n", "kappa", "M", "L", "grid",
+                "cold_s", "wall_s", "cpu_s", "cycles", "work_u", "growth", "Delta");
     for (double kappa : {1.0, 0.1}) {
         double prev = 0.0;
         for (int n = 65; n <= max_grid; n = 2 * n - 1) {
@@ -39,7 +41,8 @@ int benchmark(int repeats, int max_grid) {
                 const double c0 = cpu_seconds();
                 const auto w0 = std::chrono::steady_clock::now();
                 s = ehl::solve_steady(p);
-                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+                const double wall =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
                 const double cpu = cpu_seconds() - c0;
                 if (r == 0) {
                     cold = wall;
@@ -48,10 +51,10 @@ int benchmark(int repeats, int max_grid) {
                 best_wall = std::min(best_wall, wall);
                 best_cpu = std::min(best_cpu, cpu);
             }
-            std::printf("  %-6g %-5g %-5g %4d^2     %-9.3f %-9.3f %-9.3f %-7d %-8.1f %-8s %-9.6f %s\n", kappa, p.M, p.L, n,
-                        cold, best_wall, best_cpu, s.cycles, s.work_units,
-                        prev > 0 ? (std::to_string(best_cpu / prev).substr(0, 5) + "x").c_str() : "-", s.delta_inf,
-                        ehl::to_string(s.status));
+            std::printf("  %-6g %-5g %-5g %4d^2     %-9.3f %-9.3f %-9.3f %-7d %-8.1f %-8s %-9.6f %s\n", kappa,
+                        p.M, p.L, n, cold, best_wall, best_cpu, s.cycles, s.work_units,
+                        prev > 0 ? (std::to_string(best_cpu / prev).substr(0, 5) + "x").c_str() : "-",
+                        s.delta_inf, ehl::to_string(s.status));
             prev = best_cpu;
         }
     }
@@ -62,8 +65,10 @@ int benchmark(int repeats, int max_grid) {
 
 int main(int argc, char** argv) {
     if (argc == 1 || (argc >= 2 && std::string(argv[1]) == "--table")) {
-        const int repeats = std::getenv("EHL_BENCH_REPEATS") ? std::atoi(std::getenv("EHL_BENCH_REPEATS")) : 3;
-        const int max_grid = std::getenv("EHL_BENCH_MAXGRID") ? std::atoi(std::getenv("EHL_BENCH_MAXGRID")) : 513;
+        const int repeats =
+            std::getenv("EHL_BENCH_REPEATS") ? std::atoi(std::getenv("EHL_BENCH_REPEATS")) : 3;
+        const int max_grid =
+            std::getenv("EHL_BENCH_MAXGRID") ? std::atoi(std::getenv("EHL_BENCH_MAXGRID")) : 513;
         return benchmark(repeats, max_grid);
     }
     ehl::SteadyProblem p;
@@ -97,7 +102,11 @@ int main(int argc, char** argv) {
     if (const char* v = std::getenv("EHL_CFF")) p.coarse_film_factor = std::atof(v);
     if (const char* v = std::getenv("EHL_DRELAX")) p.delta_relax = std::atof(v);
     if (const char* v = std::getenv("EHL_CIT")) p.coarse_iterations = std::atoi(v);
-    if (const char* v = std::getenv("EHL_BARUS")) { p.viscosity = common::ViscosityModel::barus; p.density = common::DensityModel::incompressible; (void)v; }
+    if (const char* v = std::getenv("EHL_BARUS")) {
+        p.viscosity = common::ViscosityModel::barus;
+        p.density = common::DensityModel::incompressible;
+        (void)v;
+    }
     if (const char* v = std::getenv("EHL_TOLR")) p.tol_residual = std::atof(v);
     if (const char* v = std::getenv("EHL_TOLD")) p.tol_delta = std::atof(v);
     if (const char* v = std::getenv("EHL_TOLF")) p.tol_force = std::atof(v);
@@ -113,10 +122,12 @@ int main(int argc, char** argv) {
         startp = &pre;
     }
     const auto s = ehl::solve_steady(p, startp);
-    std::printf("M %g L %g kappa %g grid %d: status %s delta %.6f hc %.6f hmin %.6f pmax %.4f res %.3e ferr %.3e "
-                "dd %.3e cycles %d wu %.1f wall %.3f s coarse %d cont %d\n%s\n",
-                p.M, p.L, p.kappa, p.grid, ehl::to_string(s.status), s.delta_inf, s.hc, s.hmin, s.pmax, s.residual,
-                s.force_error, s.delta_change, s.cycles, s.work_units, s.wall_s, s.coarse_grid, s.continuation_steps, s.reason.c_str());
+    std::printf(
+        "M %g L %g kappa %g grid %d: status %s delta %.6f hc %.6f hmin %.6f pmax %.4f res %.3e ferr %.3e "
+        "dd %.3e cycles %d wu %.1f wall %.3f s coarse %d cont %d\n%s\n",
+        p.M, p.L, p.kappa, p.grid, ehl::to_string(s.status), s.delta_inf, s.hc, s.hmin, s.pmax, s.residual,
+        s.force_error, s.delta_change, s.cycles, s.work_units, s.wall_s, s.coarse_grid, s.continuation_steps,
+        s.reason.c_str());
     if (const char* fn = std::getenv("EHL_DUMP")) {
         FILE* fp = std::fopen(fn, "w");
         for (int j = 0; j < s.P.rows(); ++j)

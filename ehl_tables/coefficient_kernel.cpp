@@ -4,8 +4,8 @@
 
 namespace ehl {
 
-void lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P, const double* H,
-                            double* rho, double* drho, double* eps, int n) {
+void lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P,
+                            const double* H, double* rho, double* drho, double* eps, int n) {
     const bool roelands = lub.viscosity == common::ViscosityModel::roelands;
     const bool dh = lub.density == common::DensityModel::dowson_higginson;
     const double ab = lub.alpha_bar;

@@ -9,7 +9,7 @@ namespace ehl {
 
 /// rho[k], drho[k], eps[k] for k < n from P, H (eps uses max(H, 0); eta = exp(ln eta), underflow to 0
 /// instead of overflow of eta).
-void lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P, const double* H,
-                            double* rho, double* drho, double* eps, int n);
+void lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P,
+                            const double* H, double* rho, double* drho, double* eps, int n);
 
 } // namespace ehl

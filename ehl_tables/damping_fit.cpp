@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "common/table_schema.hpp"
+#include "ehl_tables/timing.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -13,15 +14,6 @@
 namespace ehl {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-double thread_cpu_s() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 namespace tb = common::table;
 } // namespace
 

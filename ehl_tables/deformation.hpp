@@ -44,9 +44,9 @@ public:
 private:
     Grid grid_;
     double kappa_;
-    double scale_;  ///< 1/(pi K) [-]
-    int s0_ = 0;    ///< padded size in Y (rows)
-    int s1_ = 0;    ///< padded size in X (columns)
+    double scale_; ///< 1/(pi K) [-]
+    int s0_ = 0;   ///< padded size in Y (rows)
+    int s1_ = 0;   ///< padded size in X (columns)
     double* real_in_ = nullptr;
     double* real_out_ = nullptr;
     std::complex<double>* spec_ = nullptr;

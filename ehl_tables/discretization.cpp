@@ -1,9 +1,8 @@
 #include "ehl_tables/discretization.hpp"
 
-#include "ehl_tables/coefficient_kernel.hpp"
-
 #include "common/elliptic.hpp"
 #include "common/moes.hpp"
+#include "ehl_tables/coefficient_kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +25,8 @@ Physics make_physics(double M, double kappa, const common::ScaledLubricant& lub)
 
 Level::Level(const Grid& grid, const Physics& phys) : g(grid), def(grid, phys.kappa) {
     const int ny = g.ny, nx = g.nx;
-    for (Field* a : {&P, &H, &D, &hgeo, &rho, &drho, &eps, &f, &res, &phat, &pend, &psave}) a->setZero(ny, nx);
+    for (Field* a : {&P, &H, &D, &hgeo, &rho, &drho, &eps, &f, &res, &phat, &pend, &psave})
+        a->setZero(ny, nx);
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             const double x = g.x(i), y = g.y(j);
@@ -46,15 +46,17 @@ void compute_film(Level& lv) {
     const double delta = lv.delta;
     if (lv.htau.size() == n) {
         const double* tau = lv.htau.data();
-        for (int k = 0; k < n; ++k) h[k] = hg[k] + d[k] - delta + tau[k];
+        for (int k = 0; k < n; ++k)
+            h[k] = hg[k] + d[k] - delta + tau[k];
     } else {
-        for (int k = 0; k < n; ++k) h[k] = hg[k] + d[k] - delta;
+        for (int k = 0; k < n; ++k)
+            h[k] = hg[k] + d[k] - delta;
     }
 }
 
 void compute_coefficients(Level& lv, const Physics& phys) {
-    lubricant_coefficients(phys.lub, 1.0 / phys.lambda, lv.P.data(), lv.H.data(), lv.rho.data(), lv.drho.data(),
-                           lv.eps.data(), lv.g.size());
+    lubricant_coefficients(phys.lub, 1.0 / phys.lambda, lv.P.data(), lv.H.data(), lv.rho.data(),
+                           lv.drho.data(), lv.eps.data(), lv.g.size());
 }
 
 double reynolds_operator(const Level& lv, const Physics& phys, int i, int j) {
@@ -107,8 +109,8 @@ void compute_residual(Level& lv, const Physics& phys, bool complementarity) {
                     // min(r, P |dL/dP|) (keeps nodes at the free boundary from dominating the norm)
                     const double* eps = lv.eps.data();
                     const double ex = 0.5 * (2.0 * eps[c] + eps[c - 1] + eps[c + 1]) / (lv.g.hx * lv.g.hx);
-                    const double ey = 0.5 * (2.0 * eps[c] + eps[c - nx] + eps[c + nx]) * phys.kappa2 /
-                                      (lv.g.hy * lv.g.hy);
+                    const double ey =
+                        0.5 * (2.0 * eps[c] + eps[c - nx] + eps[c + nx]) * phys.kappa2 / (lv.g.hy * lv.g.hy);
                     const double diag = ex + ey + 1.5 * lv.rho.data()[c] * lv.k(0, 0) / lv.g.hx;
                     r = std::min(r, P[c] * diag);
                 }
@@ -122,19 +124,23 @@ double load_integral(const Level& lv) {
     double s = 0.0;
     for (int j = 1; j < ny - 1; ++j) {
         const double* row = lv.P.data() + j * nx;
-        for (int i = 1; i < nx - 1; ++i) s += row[i];
+        for (int i = 1; i < nx - 1; ++i)
+            s += row[i];
     }
     return 1.5 / std::numbers::pi * lv.g.hx * lv.g.hy * s;
 }
 
-double load_residual(const Level& lv) { return lv.force_rhs - lv.delta_coef * lv.delta - load_integral(lv); }
+double load_residual(const Level& lv) {
+    return lv.force_rhs - lv.delta_coef * lv.delta - load_integral(lv);
+}
 
 double mean_abs_residual(const Level& lv) {
     const int nx = lv.g.nx, ny = lv.g.ny;
     double s = 0.0;
     for (int j = 1; j < ny - 1; ++j) {
         const double* row = lv.res.data() + j * nx;
-        for (int i = 1; i < nx - 1; ++i) s += std::fabs(row[i]);
+        for (int i = 1; i < nx - 1; ++i)
+            s += std::fabs(row[i]);
     }
     return s / ((nx - 2.0) * (ny - 2.0));
 }

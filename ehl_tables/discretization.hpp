@@ -12,10 +12,9 @@
 /// squeeze_coef = 1.5/dT and squeeze_src = the history part. delta_coef carries the equation of motion.
 /// f is zero on the finest grid and the FAS right-hand side on coarser ones.
 
+#include "common/lubricant.hpp"
 #include "ehl_tables/deformation.hpp"
 #include "ehl_tables/grid.hpp"
-
-#include "common/lubricant.hpp"
 
 #include <array>
 
@@ -23,11 +22,11 @@ namespace ehl {
 
 /// Dimensionless constants of the problem (shared by all levels).
 struct Physics {
-    double kappa = 1.0;  ///< ellipticity a/b [-]
-    double kappa2 = 1.0; ///< kappa^2 [-]
-    double lambda = 1.0; ///< speed parameter of eq 2 [-]
-    double cx = 0.5;     ///< geometry coefficient of X^2 in eq 3: E/((1 + D) K) [-]
-    double cy = 0.5;     ///< geometry coefficient of Y^2 in eq 3: D E/((1 + D) kappa^2 K) [-]
+    double kappa = 1.0;          ///< ellipticity a/b [-]
+    double kappa2 = 1.0;         ///< kappa^2 [-]
+    double lambda = 1.0;         ///< speed parameter of eq 2 [-]
+    double cx = 0.5;             ///< geometry coefficient of X^2 in eq 3: E/((1 + D) K) [-]
+    double cy = 0.5;             ///< geometry coefficient of Y^2 in eq 3: D E/((1 + D) kappa^2 K) [-]
     common::ScaledLubricant lub; ///< eta_bar(P), rho_bar(P)
 };
 
@@ -54,7 +53,7 @@ struct Level {
     Field pend;  ///< pending (Jacobi) changes during a relaxation sweep; coarse-grid correction [-]
     Field psave; ///< pressure before the coarse-grid correction (for its line search) [-]
     Field htau;  ///< FAS correction of the film equation on coarse grids: H = -Delta + hgeo + D + htau [-]
-    Field squeeze_src; ///< transient hook: history part of d(rho H)/dT (empty when steady) [-]
+    Field squeeze_src;         ///< transient hook: history part of d(rho H)/dT (empty when steady) [-]
     double squeeze_coef = 0.0; ///< transient hook: coefficient of (rho H)_ij in d(rho H)/dT [-]
     double delta = 0.0;        ///< approach Delta [-]
     double delta_hat = 0.0;    ///< Delta injected from the finer grid [-]

@@ -1,6 +1,5 @@
-#include "ehl_tables/solve_app.hpp"
-
 #include "common/error.hpp"
+#include "ehl_tables/solve_app.hpp"
 
 #include <exception>
 #include <iostream>

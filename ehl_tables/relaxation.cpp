@@ -8,7 +8,9 @@ namespace ehl {
 
 namespace {
 constexpr int bw = 7; // band storage width: columns r-2 .. r+4
-inline double& at(double* band, int r, int c) { return band[r * bw + (c - r + 2)]; }
+inline double& at(double* band, int r, int c) {
+    return band[r * bw + (c - r + 2)];
+}
 } // namespace
 
 bool solve_band(double* band, double* rhs, int m) {
@@ -26,14 +28,16 @@ bool solve_band(double* band, double* rhs, int m) {
         if (!(best > 0.0) || !std::isfinite(best)) return false;
         const int cmax = std::min(t + 4, m - 1);
         if (p != t) {
-            for (int c = t; c <= cmax; ++c) std::swap(at(band, t, c), at(band, p, c));
+            for (int c = t; c <= cmax; ++c)
+                std::swap(at(band, t, c), at(band, p, c));
             std::swap(rhs[t], rhs[p]);
         }
         const double piv = at(band, t, t);
         for (int r = t + 1; r <= std::min(t + 2, m - 1); ++r) {
             const double l = at(band, r, t) / piv;
             if (l == 0.0) continue;
-            for (int c = t + 1; c <= cmax; ++c) at(band, r, c) -= l * at(band, t, c);
+            for (int c = t + 1; c <= cmax; ++c)
+                at(band, r, c) -= l * at(band, t, c);
             at(band, r, t) = 0.0;
             rhs[r] -= l * rhs[t];
         }
@@ -41,14 +45,17 @@ bool solve_band(double* band, double* rhs, int m) {
     for (int t = m - 1; t >= 0; --t) {
         double s = rhs[t];
         const int cmax = std::min(t + 4, m - 1);
-        for (int c = t + 1; c <= cmax; ++c) s -= at(band, t, c) * rhs[c];
+        for (int c = t + 1; c <= cmax; ++c)
+            s -= at(band, t, c) * rhs[c];
         rhs[t] = s / at(band, t, t);
     }
     return true;
 }
 
 LineRelaxer::LineRelaxer(int max_nx, int max_ny)
-    : types_(static_cast<std::size_t>(max_nx) * max_ny), gs_change_(max_nx), band_(static_cast<std::size_t>(max_nx) * bw), rhs_(max_nx), res_(max_nx), jd_(max_nx), active_(max_nx) {}
+    : types_(static_cast<std::size_t>(max_nx) * max_ny), gs_change_(max_nx),
+      band_(static_cast<std::size_t>(max_nx) * bw), rhs_(max_nx), res_(max_nx), jd_(max_nx), active_(max_nx) {
+}
 
 int LineRelaxer::sweep(Level& lv, const Physics& phys, const RelaxParams& prm) {
     const int nx = lv.g.nx, ny = lv.g.ny;
@@ -106,18 +113,21 @@ int LineRelaxer::sweep(Level& lv, const Physics& phys, const RelaxParams& prm) {
                 prm.first_order_jacobian ? std::array<double, 3>{1.0, -1.0, 0.0} : wedge_weights(i);
             // wedge weights per upstream node s (q = rho H at i - s), incl. the squeeze term at s = 0
             double ws[3];
-            for (int s = 0; s < 3; ++s) ws[s] = (w[s] != 0.0) ? w[s] * ihx * rho[c - s] : 0.0;
+            for (int s = 0; s < 3; ++s)
+                ws[s] = (w[s] != 0.0) ? w[s] * ihx * rho[c - s] : 0.0;
             ws[0] += sq * rho[c];
             // dL_i/dP at (i + o, j) for o in [-3, 3] (a0) and at (i + o, j -+ 1) for o in [-2, 2] (a1)
             double a0[7], a1[5];
             for (int o = -3; o <= 3; ++o) {
                 double dw = 0.0;
-                for (int s = 0; s < 3; ++s) dw += ws[s] * lv.k(-s - o, 0);
+                for (int s = 0; s < 3; ++s)
+                    dw += ws[s] * lv.k(-s - o, 0);
                 a0[o + 3] = -dw;
             }
             for (int o = -2; o <= 2; ++o) {
                 double dw = 0.0;
-                for (int s = 0; s < 3; ++s) dw += ws[s] * lv.k(-s - o, 1);
+                for (int s = 0; s < 3; ++s)
+                    dw += ws[s] * lv.k(-s - o, 1);
                 a1[o + 2] = -dw;
             }
             for (int s = 0; s < 3; ++s)
@@ -132,13 +142,16 @@ int LineRelaxer::sweep(Level& lv, const Physics& phys, const RelaxParams& prm) {
                 double a = a0[d + 3];
                 if (jd_[kk]) {
                     // distributed pattern: -1/4 on the Jacobi distributive neighbours only (not onto
-                    // Gauss-Seidel nodes, whose large Poiseuille coupling would turn it into a residual spike)
+                    // Gauss-Seidel nodes, whose large Poiseuille coupling would turn it into a residual
+                    // spike)
                     const int ck = row0 + kk + 1;
                     double dist = 0.0;
                     if (!prm.distribute_to_gs_only_jd || type[ck - 1]) dist += a0[d + 2];
                     if (!prm.distribute_to_gs_only_jd || type[ck + 1]) dist += a0[d + 4];
-                    if (!prm.distribute_to_gs_only_jd || type[ck + nx]) dist += a1[d + 2] + (d == 0 ? ihy2 * en : 0.0);
-                    if (!prm.distribute_to_gs_only_jd || type[ck - nx]) dist += a1[d + 2] + (d == 0 ? ihy2 * es : 0.0);
+                    if (!prm.distribute_to_gs_only_jd || type[ck + nx])
+                        dist += a1[d + 2] + (d == 0 ? ihy2 * en : 0.0);
+                    if (!prm.distribute_to_gs_only_jd || type[ck - nx])
+                        dist += a1[d + 2] + (d == 0 ? ihy2 * es : 0.0);
                     a -= 0.25 * dist;
                 }
                 brow[d + 2] = a;

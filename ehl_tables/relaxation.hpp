@@ -15,16 +15,17 @@ namespace ehl {
 
 /// Tuning of the relaxation.
 struct RelaxParams {
-    double omega_gs = 0.6;     ///< under-relaxation of Gauss-Seidel changes [-]
-    double omega_jd = 0.5;     ///< under-relaxation of Jacobi distributive changes [-]
-    double xi_threshold = 3.0; ///< Gauss-Seidel where Poiseuille diagonal >= (xi_threshold/kappa) rho K00/hx [-]
+    double omega_gs = 0.6; ///< under-relaxation of Gauss-Seidel changes [-]
+    double omega_jd = 0.5; ///< under-relaxation of Jacobi distributive changes [-]
+    double xi_threshold =
+        3.0; ///< Gauss-Seidel where Poiseuille diagonal >= (xi_threshold/kappa) rho K00/hx [-]
     bool distribute_to_gs_only_jd = true; ///< Jacobi distributive changes are distributed only onto
                                           ///< Jacobi distributive neighbours (false: all four)
     bool first_order_jacobian = false;    ///< line Jacobian of the wedge from first-order upwind (the
                                           ///< residual stays second order: a defect-correction smoother)
     bool update_next_line_film = true;    ///< add the local film response of a line's Gauss-Seidel changes
                                           ///< to the next line before relaxing it
-    double max_change = 0.5;   ///< safeguard: |Newton change| per node and sweep limited to this [-]
+    double max_change = 0.5;        ///< safeguard: |Newton change| per node and sweep limited to this [-]
     double jd_diagonal_boost = 0.0; ///< Jacobi distributive rows: diagonal *= 1 + boost (regularises the
                                     ///< nearly singular smooth mode of the pure-wedge line system) [-]
 };
@@ -40,7 +41,7 @@ public:
 private:
     std::vector<unsigned char> types_; ///< node type of the level: 1 Jacobi distributive, 0 Gauss-Seidel
     std::vector<double> gs_change_;    ///< Gauss-Seidel pressure changes of the current line
-    std::vector<double> band_;  ///< 7 entries per row (columns r-2 .. r+4)
+    std::vector<double> band_;         ///< 7 entries per row (columns r-2 .. r+4)
     std::vector<double> rhs_;
     std::vector<double> res_;
     std::vector<unsigned char> jd_;     ///< node is Jacobi distributive

@@ -5,6 +5,7 @@
 #include "common/hdf5_file.hpp"
 #include "common/output.hpp"
 #include "common/version.hpp"
+#include "ehl_tables/json_attributes.hpp"
 #include "ehl_tables/steady_solver.hpp"
 #include "ehl_tables/table_app.hpp"
 #include "ehl_tables/transient_app.hpp"
@@ -109,16 +110,7 @@ void write_h5(const std::string& target, const SolveInputs& in, const SteadySolu
                         "P = p/p_h on the nodes, row j = Y_j, column i = X_i (X = rolling)");
         f.set_attribute("/H", "description", "H = h/c (Hertzian approach c), same layout as /P");
         const nlohmann::json j = summary_json(in, s);
-        for (const auto& [k, v] : j.items()) {
-            if (v.is_boolean())
-                f.set_attribute("/", k, static_cast<std::int64_t>(v.get<bool>() ? 1 : 0));
-            else if (v.is_number_integer())
-                f.set_attribute("/", k, v.get<std::int64_t>());
-            else if (v.is_number())
-                f.set_attribute("/", k, v.get<double>());
-            else if (v.is_string())
-                f.set_attribute("/", k, v.get<std::string>());
-        }
+        write_json_attributes(f, "/", j);
         f.set_attribute("/", "domain", std::vector<double>{s.domain.x_in, s.domain.x_out, s.domain.y_half});
         f.set_attribute("/", "scaling", "Hertzian: X = x/a, Y = y/b, P = p/p_h, H = h/c, Delta = delta/c");
         f.flush();

@@ -4,7 +4,6 @@
 /// paper's corrected fits) and `lookup` (the interpolated values at one point).
 
 #include <CLI/CLI.hpp>
-
 #include <memory>
 
 namespace ehl {

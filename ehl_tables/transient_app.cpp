@@ -7,6 +7,7 @@
 #include "common/table_schema.hpp"
 #include "common/version.hpp"
 #include "ehl_tables/damping_fit.hpp"
+#include "ehl_tables/json_attributes.hpp"
 #include "ehl_tables/transient_solver.hpp"
 
 #include <chrono>
@@ -251,16 +252,7 @@ void write_h5(const std::string& target, const nlohmann::json& summary, const Da
                                 "P and H at the times /snapshots/T, dims (time, Y, X)");
             }
         }
-        for (const auto& [k, v] : summary.items()) {
-            if (v.is_boolean())
-                f.set_attribute("/", k, static_cast<std::int64_t>(v.get<bool>() ? 1 : 0));
-            else if (v.is_number_integer())
-                f.set_attribute("/", k, v.get<std::int64_t>());
-            else if (v.is_number())
-                f.set_attribute("/", k, v.get<double>());
-            else if (v.is_string())
-                f.set_attribute("/", k, v.get<std::string>());
-        }
+        write_json_attributes(f, "/", summary);
         f.set_attribute("/", "summary_json", summary.dump());
         f.set_attribute("/", "scaling",
                         "Hertzian: X = x/a, Y = y/b, P = p/p_h, H = h/c, Delta = delta/c, T = t u_s/(2a)");

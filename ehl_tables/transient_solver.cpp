@@ -4,6 +4,7 @@
 #include "common/moes.hpp"
 #include "ehl_tables/discretization.hpp"
 #include "ehl_tables/fas_cycle.hpp"
+#include "ehl_tables/timing.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,19 +16,6 @@
 namespace ehl {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-/// CPU time of the calling thread [s].
-double thread_cpu_s() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 Physics physics_of(const SteadyProblem& p) {
     const double abar = common::alpha_bar(p.M, p.L, p.kappa);
