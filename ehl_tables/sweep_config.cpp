@@ -198,11 +198,9 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
                 }
             }
     s.effective_toml = cfg.to_toml();
-    if (!d.enabled) { // stiffness-only sweeps keep the config text (and journal fingerprint) of earlier
-                      // versions
-        const auto at = s.effective_toml.find("\n[damping]\n");
-        if (at != std::string::npos) s.effective_toml.resize(at);
-    }
+    s.stiffness_toml = s.effective_toml.substr(0, s.effective_toml.find("\n[damping]\n"));
+    // stiffness-only sweeps keep the config text (and journal fingerprint) of earlier versions
+    if (!d.enabled) s.effective_toml = s.stiffness_toml;
     return s;
 }
 

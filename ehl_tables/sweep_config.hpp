@@ -48,6 +48,7 @@ struct SweepConfig {
     std::string domain_rule;                ///< description of the domain rule recorded in the table
     std::string effective_toml; ///< every key, as used (the [damping] section only when enabled, so the
                                 ///< fingerprint of a stiffness-only sweep is that of earlier versions)
+    std::string stiffness_toml; ///< effective_toml without [damping]: what a reusable stiffness table records
     std::string source;         ///< config file name
     /// Steady (stiffness) cases: one per table entry.
     std::size_t stiffness_cases() const { return M.size() * L.size() * kappa.size(); }

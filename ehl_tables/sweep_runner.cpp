@@ -171,10 +171,7 @@ std::string failure_key(const CaseSpec& c) {
 
 std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, const common::EhlTable& tab,
                                                      const std::string& source) {
-    std::string stiffness_config = cfg.effective_toml;
-    const auto at = stiffness_config.find("\n[damping]\n");
-    if (at != std::string::npos) stiffness_config.resize(at);
-    if (tab.meta.sweep_config != stiffness_config)
+    if (tab.meta.sweep_config != cfg.stiffness_toml)
         throw common::Error("--stiffness-from " + source +
                             ": the table was made with a different sweep config (axes or solver settings); "
                             "its stored config text must equal this config without [damping]");

@@ -51,7 +51,7 @@ def ratio(a, b):
     return a / b if (a is not None and b not in (None, 0)) else None
 
 
-def first_by_label(modes, key="f_hz", need_excited=False):
+def first_by_label(modes, need_excited=False):
     out = {}
     for m in modes:
         if need_excited and not m.get("excited", True):
