@@ -9,7 +9,8 @@ add_library(ehl
   fas_cycle.cpp
   steady_solver.cpp
   transient_solver.cpp
-  damping_fit.cpp)
+  damping_fit.cpp
+  heap_policy.cpp)
 # exp/log of the lubricant laws vectorised through the SIMD math library (finite inputs by contract)
 set_source_files_properties(coefficient_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
 target_include_directories(ehl PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 //                                   cold run includes FFTW planning and is reported separately).
 //   ehl_bench M L kappa grid [max_cycles] : one solve, one summary line (diagnostics; EHL_* environment
 //                                   variables override solver settings, see below).
+#include "ehl_tables/heap_policy.hpp"
 #include "ehl_tables/steady_solver.hpp"
 
 #include <algorithm>
@@ -64,6 +65,7 @@ int benchmark(int repeats, int max_grid) {
 } // namespace
 
 int main(int argc, char** argv) {
+    ehl::keep_freed_heap_memory();
     if (argc == 1 || (argc >= 2 && std::string(argv[1]) == "--table")) {
         const int repeats =
             std::getenv("EHL_BENCH_REPEATS") ? std::atoi(std::getenv("EHL_BENCH_REPEATS")) : 3;

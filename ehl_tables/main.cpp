@@ -1,10 +1,12 @@
 #include "common/error.hpp"
+#include "ehl_tables/heap_policy.hpp"
 #include "ehl_tables/solve_app.hpp"
 
 #include <exception>
 #include <iostream>
 
 int main(int argc, char** argv) {
+    ehl::keep_freed_heap_memory();
     try {
         return ehl::run_ehl_tables(argc, argv);
     } catch (const common::Error& e) {

@@ -21,8 +21,8 @@ namespace ehl {
 
 namespace {
 
-constexpr int tag_request = 1;
-constexpr int tag_assign = 2;
+constexpr int tag_request = 1; ///< worker -> master: a case, please (request_idle or request_busy)
+constexpr int tag_assign = 2;  ///< master -> worker: case index, or -1 = stop
 
 /// MPI_Init_thread / MPI_Finalize.
 class MpiSession {
@@ -122,6 +122,11 @@ public:
         const std::lock_guard<std::mutex> lock(m_);
         return pos_ < order_.size() ? static_cast<long long>(order_[pos_++]) : -1;
     }
+    /// Cases not yet handed out.
+    std::size_t remaining() {
+        const std::lock_guard<std::mutex> lock(m_);
+        return order_.size() - pos_;
+    }
 
 private:
     std::mutex m_;
@@ -129,50 +134,121 @@ private:
     std::size_t pos_ = 0;
 };
 
-void work_locally(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, Queue& q, SweepJournal& j,
-                  Progress* progress, KillSwitch& kill) {
-    for (long long i = q.next(); i >= 0; i = q.next()) {
-        const CaseRecord r = run_case(cfg, cases[static_cast<std::size_t>(i)]);
-        j.append(r);
-        kill.tick();
-        if (progress) progress->finished(r.status);
-    }
+/// Time a rank spends per case outside the solver (journal write + fsync, scheduling messages) [s].
+struct OverheadClock {
+    double outside_s = 0.0; ///< sum over cases of (loop iteration - run_case) [s]
+    double solve_s = 0.0;   ///< sum of run_case times [s]
+    long long cases = 0;
+};
+
+/// Runs one case and journals it; accumulates the time spent outside run_case.
+template <class AfterJournal>
+std::int32_t run_and_journal(const SweepConfig& cfg, const CaseSpec& spec, SweepJournal& j, KillSwitch& kill,
+                             OverheadClock& clock, AfterJournal&& after) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const CaseRecord r = run_case(cfg, spec);
+    const auto t1 = std::chrono::steady_clock::now();
+    j.append(r);
+    kill.tick();
+    after(r.status);
+    const auto t2 = std::chrono::steady_clock::now();
+    clock.solve_s += std::chrono::duration<double>(t1 - t0).count();
+    clock.outside_s += std::chrono::duration<double>(t2 - t1).count();
+    ++clock.cases;
+    return r.status;
 }
 
-/// Master loop on rank 0: serves requests from ranks 1..size-1 until all have been told to stop.
+void work_locally(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, Queue& q, SweepJournal& j,
+                  Progress* progress, KillSwitch& kill, OverheadClock& clock) {
+    for (long long i = q.next(); i >= 0; i = q.next())
+        run_and_journal(cfg, cases[static_cast<std::size_t>(i)], j, kill, clock, [&](std::int32_t status) {
+            if (progress) progress->finished(status);
+        });
+}
+
+// Protocol between rank 0's master thread and the workers on ranks 1..size-1. A worker asks for its next
+// case (tag_request) when it starts the current one, so the answer is waiting when the current case is
+// journaled: the master's polling latency stays off the critical path. It reports each journaled case
+// (tag_report). Near the end of the queue the master holds an early request back until that worker's
+// report, so that the last cases go to ranks that are free rather than to a busy one.
+constexpr int tag_report = 3;
+constexpr long long request_idle = 0; ///< the worker waits for the answer
+constexpr long long request_busy = 1; ///< the worker is computing a case and asks ahead
+
+/// Master loop on rank 0: serves requests until every worker has been told to stop and has reported all
+/// its cases.
 void serve(int size, Queue& q, Progress& progress) {
     int active = size - 1;
-    while (active > 0) {
+    long long outstanding = 0;                                 // assigned, not yet reported
+    std::vector<char> held(static_cast<std::size_t>(size), 0); // an early request held back
+    auto answer = [&](int dest) {
+        long long next = q.next();
+        MPI_Send(&next, 1, MPI_LONG_LONG, dest, tag_assign, MPI_COMM_WORLD);
+        if (next < 0)
+            --active;
+        else
+            ++outstanding;
+    };
+    while (active > 0 || outstanding > 0) {
         int flag = 0;
         MPI_Status st;
-        MPI_Iprobe(MPI_ANY_SOURCE, tag_request, MPI_COMM_WORLD, &flag, &st);
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
         if (!flag) {
-            std::this_thread::sleep_for(std::chrono::microseconds(500));
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
             continue;
         }
-        long long msg[2];
-        MPI_Recv(msg, 2, MPI_LONG_LONG, st.MPI_SOURCE, tag_request, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (msg[0] >= 0) progress.finished(static_cast<std::int32_t>(msg[1]));
-        long long next = q.next();
-        MPI_Send(&next, 1, MPI_LONG_LONG, st.MPI_SOURCE, tag_assign, MPI_COMM_WORLD);
-        if (next < 0) --active;
+        const int src = st.MPI_SOURCE;
+        if (st.MPI_TAG == tag_report) {
+            long long msg[2];
+            MPI_Recv(msg, 2, MPI_LONG_LONG, src, tag_report, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            progress.finished(static_cast<std::int32_t>(msg[1]));
+            --outstanding;
+            if (held[static_cast<std::size_t>(src)]) {
+                held[static_cast<std::size_t>(src)] = 0;
+                answer(src);
+            }
+        } else {
+            long long kind = request_idle;
+            MPI_Recv(&kind, 1, MPI_LONG_LONG, src, tag_request, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            if (kind == request_busy && q.remaining() < static_cast<std::size_t>(size))
+                held[static_cast<std::size_t>(src)] = 1;
+            else
+                answer(src);
+        }
     }
 }
 
 void work_remotely(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, SweepJournal& j,
-                   KillSwitch& kill) {
-    long long msg[2] = {-1, 0};
-    for (;;) {
-        MPI_Send(msg, 2, MPI_LONG_LONG, 0, tag_request, MPI_COMM_WORLD);
-        long long next = -1;
-        MPI_Recv(&next, 1, MPI_LONG_LONG, 0, tag_assign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (next < 0) return;
-        const CaseRecord r = run_case(cfg, cases[static_cast<std::size_t>(next)]);
-        j.append(r);
-        kill.tick();
-        msg[0] = next;
-        msg[1] = r.status;
+                   KillSwitch& kill, OverheadClock& clock) {
+    long long kind = request_idle;
+    MPI_Send(&kind, 1, MPI_LONG_LONG, 0, tag_request, MPI_COMM_WORLD);
+    long long next = -1;
+    MPI_Recv(&next, 1, MPI_LONG_LONG, 0, tag_assign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    while (next >= 0) {
+        kind = request_busy;
+        MPI_Send(&kind, 1, MPI_LONG_LONG, 0, tag_request, MPI_COMM_WORLD);
+        const long long current = next;
+        run_and_journal(
+            cfg, cases[static_cast<std::size_t>(current)], j, kill, clock, [&](std::int32_t status) {
+                long long msg[2] = {current, status};
+                MPI_Send(msg, 2, MPI_LONG_LONG, 0, tag_report, MPI_COMM_WORLD);
+                MPI_Recv(&next, 1, MPI_LONG_LONG, 0, tag_assign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            });
     }
+}
+
+/// Sums every rank's overhead clock on rank 0 and prints the per-case overhead.
+void report_overhead(const OverheadClock& c, int rank) {
+    double mine[3] = {c.outside_s, c.solve_s, static_cast<double>(c.cases)};
+    double sum[3] = {0.0, 0.0, 0.0};
+    MPI_Reduce(mine, sum, 3, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+    if (rank != 0 || sum[2] < 1.0) return;
+    const double per_case = sum[0] / sum[2], mean_case = sum[1] / sum[2];
+    std::fprintf(
+        stderr,
+        "sweep: time outside the solver per case (journal, scheduling): %.3f ms = %.2f %% of the mean "
+        "case time %.3f s\n",
+        1e3 * per_case, mean_case > 0 ? 100.0 * per_case / mean_case : 0.0, mean_case);
 }
 
 } // namespace
@@ -244,6 +320,7 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
     SweepJournal journal = SweepJournal::attach(o.out);
     journal.open_part(rank);
     KillSwitch kill(rank);
+    OverheadClock clock;
 
     if (rank == 0) {
         std::fprintf(stderr,
@@ -256,7 +333,7 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
         if (size > 1 && mpi.threads()) {
             std::thread master([&] { serve(size, queue, progress); });
             try {
-                work_locally(cfg, cases, queue, journal, &progress, kill);
+                work_locally(cfg, cases, queue, journal, &progress, kill, clock);
             } catch (...) {
                 std::fprintf(stderr,
                              "sweep: rank 0 failed; aborting the job (finished cases are journaled)\n");
@@ -266,12 +343,12 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
         } else if (size > 1) {
             serve(size, queue, progress); // no thread support: rank 0 only schedules
         } else {
-            work_locally(cfg, cases, queue, journal, &progress, kill);
+            work_locally(cfg, cases, queue, journal, &progress, kill, clock);
         }
         progress.print(true);
     } else {
         try {
-            work_remotely(cfg, cases, journal, kill);
+            work_remotely(cfg, cases, journal, kill, clock);
         } catch (const std::exception& e) {
             std::fprintf(stderr,
                          "sweep: rank %d failed: %s; aborting the job (finished cases are journaled)\n", rank,
@@ -280,7 +357,7 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
         }
     }
     journal.close_part();
-    MPI_Barrier(MPI_COMM_WORLD);
+    report_overhead(clock, rank);
     if (rank != 0) return 0;
 
     const std::vector<CaseRecord> records = journal.read_all();

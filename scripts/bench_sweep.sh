@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Sweep throughput benchmark (issue 5): the same small sweep (48 converging cases, grid $GRID, default 129) on 1 and 2
-# ranks; prints cases per minute, the speed-up, and the scheduling overhead per case
-# (wall x ranks - sum of case solve times) / cases, relative to the mean case time, with and without the
-# fixed cost of a sweep (measured by the same sweep with one case: MPI start-up, journal, table writing).
+# ranks; prints cases per minute, the speed-up, and the overhead per case two ways:
+#  - direct: the time each rank spends outside the solver per case (journal write + fsync, scheduling
+#    messages), as the sweep itself reports it on stderr;
+#  - from the wall clock: (wall x ranks - sum of case solve times) / cases, with and without the fixed cost
+#    of a sweep (measured by the same sweep with one case: MPI start-up, journal, table writing); this also
+#    holds the idle time of the ranks that finish first at the end of the sweep (up to one case each).
 # usage: scripts/bench_sweep.sh [ehl_tables]   (run on an otherwise idle machine)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,9 +26,9 @@ sed -i "s/GRID_VALUE/${GRID:-129}/" "$work/bench.toml"
 # the fixed cost of a sweep (MPI start-up, config, journal, table writing): the same sweep with one case
 sed 's/^M = .*/M = [20.0]/; s/^L = .*/L = [2.5]/; s/^kappa = .*/kappa = [1.0]/' "$work/bench.toml" > "$work/one.toml"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-launch() { # ranks config out
-    if [ "$1" -eq 1 ]; then "$exe" sweep "$2" --out "$3" 2> /dev/null
-    else mpirun -n "$1" --oversubscribe "$exe" sweep "$2" --out "$3" 2> /dev/null; fi
+launch() { # ranks config out (stderr kept in out.log)
+    if [ "$1" -eq 1 ]; then "$exe" sweep "$2" --out "$3" 2> "$3.log"
+    else mpirun -n "$1" --oversubscribe "$exe" sweep "$2" --out "$3" 2> "$3.log"; fi
 }
 run() {
     local ranks=$1 out="$work/t$1.h5"
@@ -49,6 +52,7 @@ print(f"{ranks} rank(s): {n} cases ({(st == 0).sum()} converged) in {wall:.2f} s
       f"{100 * sched / (solve / n):.2f} % per case")
 print(f"WALL {wall} {wall - one}")
 PY
+    echo "$ranks rank(s), direct: $(sed -n 's/^sweep: time outside the solver per case/time outside the solver per case/p' "$out.log")"
 }
 r1=$(run 1 | tee /dev/stderr | sed -n 's/^WALL //p')
 r2=$(run 2 | tee /dev/stderr | sed -n 's/^WALL //p')
