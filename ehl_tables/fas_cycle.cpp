@@ -34,9 +34,15 @@ void FasSolver::delta_update(Level& f) {
     // delta_coef is 0 when steady and 4/(Omega^2 dT^2) with the transient equation of motion.
     const double dc = f.delta_coef;
     double slope = std::max(1.5, pb.delta_min_slope) + dc;
+    // Thick films (rigid-isoviscous side, Delta << 0): the load varies roughly like Hc^-2 with Hc ~ -Delta,
+    // so d(load)/d(Delta) ~ 2/Hc, far below the dry 1.5 and the default floor; there the floor follows
+    // 0.5/|Delta| so that the secant step is not throttled.
+    const double floor =
+        (pb.thick_film ? std::min(pb.delta_min_slope, 0.5 / std::max(1.0, -f.delta)) : pb.delta_min_slope) +
+        dc;
     if (sec_have && std::fabs(f.delta - sec_delta) > 1e-12) {
         const double s = -(r - sec_res) / (f.delta - sec_delta);
-        if (std::isfinite(s) && s > pb.delta_min_slope + dc) slope = std::min(s, 1e4 + dc);
+        if (std::isfinite(s) && s > floor) slope = std::min(s, 1e4 + dc);
     }
     sec_delta = f.delta;
     sec_res = r;

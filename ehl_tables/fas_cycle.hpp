@@ -15,15 +15,17 @@ namespace ehl {
 
 /// Settings of the cycle (see SteadyProblem for their meaning and defaults).
 struct CycleParams {
-    int coarse_grid = 17;                   ///< points per side of the coarsest grid [-]
-    int pre_sweeps = 1;                     ///< relaxation sweeps before the coarse-grid correction [-]
-    int post_sweeps = 1;                    ///< relaxation sweeps after it [-]
-    int gamma = 1;                          ///< 1 V-cycle, 2 W-cycle [-]
-    int coarse_iterations = 60;             ///< sweeps (with optional Delta update) on the coarsest grid [-]
-    double delta_relax = 0.1;               ///< Delta update on the coarsest grid inside the cycle [-]
-    bool delta_in_cycle = false;            ///< Delta updated inside the cycle (else by delta_update) [-]
-    double delta_outer_relax = 0.7;         ///< relaxation of the secant Delta update [-]
-    double delta_min_slope = 0.05;          ///< lower bound of d(load)/d(Delta) in the secant update [-]
+    int coarse_grid = 17;           ///< points per side of the coarsest grid [-]
+    int pre_sweeps = 1;             ///< relaxation sweeps before the coarse-grid correction [-]
+    int post_sweeps = 1;            ///< relaxation sweeps after it [-]
+    int gamma = 1;                  ///< 1 V-cycle, 2 W-cycle [-]
+    int coarse_iterations = 60;     ///< sweeps (with optional Delta update) on the coarsest grid [-]
+    double delta_relax = 0.1;       ///< Delta update on the coarsest grid inside the cycle [-]
+    bool delta_in_cycle = false;    ///< Delta updated inside the cycle (else by delta_update) [-]
+    double delta_outer_relax = 0.7; ///< relaxation of the secant Delta update [-]
+    double delta_min_slope = 0.05;  ///< lower bound of d(load)/d(Delta) in the secant update [-]
+    bool thick_film =
+        false; ///< estimated film > 30 (light load): the floor falls to 0.5/|Delta| when Delta < -10
     bool correction_mask_neighbours = true; ///< no coarse-grid correction next to cavitation
     bool line_search = false;        ///< damp/reject coarse-grid corrections that increase the fine residual
     double line_search_growth = 1.0; ///< accepted growth factor of the fine residual [-]

@@ -149,6 +149,7 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
     cp.delta_in_cycle = pb.delta_in_cycle;
     cp.delta_outer_relax = pb.delta_outer_relax;
     cp.delta_min_slope = pb.delta_min_slope;
+    cp.thick_film = film_estimate(pb.M, pb.L, pb.kappa) > 30.0;
     cp.correction_mask_neighbours = pb.correction_mask_neighbours;
     cp.line_search = pb.line_search;
     cp.line_search_growth = pb.line_search_growth;

@@ -160,3 +160,19 @@ TEST(EhlSteady, DomainRuleIsRecordedAndOverridable) {
     EXPECT_DOUBLE_EQ(s.X.back(), 2.0);
     EXPECT_DOUBLE_EQ(s.Y.back(), 2.5);
 }
+
+// Light loads on narrow contacts (rigid-isoviscous side, Delta << 0): the secant Delta update must not be
+// throttled by the dry-contact slope floor (these stagnated before). The film then follows the
+// rigid-isoviscous law Hc_moes ~ M^-2 (Nijenbanning's H_RI): from M = 5 to 10 it falls by 4.
+TEST(EhlSteady, LightLoadThickFilmConverges) {
+    const SteadySolution a = solve_steady(problem(5.0, 0.0, 0.05, 65));
+    const SteadySolution b = solve_steady(problem(10.0, 0.0, 0.05, 65));
+    const SteadySolution c = solve_steady(problem(10.0, 5.0, 0.075, 65));
+    for (const SteadySolution* s : {&a, &b, &c}) {
+        EXPECT_EQ(s->status, SolveStatus::converged) << s->reason;
+        EXPECT_LT(s->delta_inf, -10.0);
+        EXPECT_LT(std::fabs(s->force_error), 1e-5);
+        expect_finite(*s);
+    }
+    EXPECT_NEAR(a.hc_moes / b.hc_moes, 4.0, 0.2);
+}
