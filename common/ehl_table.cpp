@@ -132,6 +132,13 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
         if (s.dims != dims)
             throw Error(where + ": dataset " + std::string(t::damping_status) + " has wrong dimensions");
         d.status = s.data;
+        if (f.exists(t::damping_estimate_grid)) {
+            auto g = f.read_int32(t::damping_estimate_grid);
+            if (g.dims != dims)
+                throw Error(where + ": dataset " + std::string(t::damping_estimate_grid) +
+                            " has wrong dimensions");
+            d.estimate_grid = g.data;
+        }
         d.omega = f.attribute_double(t::damping_group, t::attr_omega);
         tab.damping = std::move(d);
     }
@@ -203,6 +210,12 @@ void EhlTable::write(const std::filesystem::path& path) const {
                "estimated numerical (discretisation) part of C");
             ds(t::damping_fit_rms, d.fit_rms, "-", "rms misfit of the spring-damper fit (eq 8)");
             f.write(t::damping_status, std::span<const std::int32_t>(d.status), dims);
+            if (!d.estimate_grid.empty()) {
+                f.write(t::damping_estimate_grid, std::span<const std::int32_t>(d.estimate_grid), dims);
+                f.set_attribute(t::damping_estimate_grid, t::attr_meaning,
+                                "grid of the run that estimates the spatial part of numerical_error: the "
+                                "coarse grid, or 2 grid - 1 where the coarse-grid run failed; 0 = none");
+            }
             f.set_attribute(t::damping_group, t::attr_omega, d.omega);
             f.set_attribute(t::damping_group, "layout", layout);
         }

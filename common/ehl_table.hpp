@@ -31,11 +31,13 @@ struct TableMeta {
 
 /// Optional damping section.
 struct TableDamping {
-    double omega = 0.0;                  ///< Omega of the transient runs [-]
-    std::vector<double> C;               ///< dimensionless damping [-]
-    std::vector<std::int32_t> status;    ///< table::CaseStatus
-    std::vector<double> numerical_error; ///< estimated numerical part of C [-]
-    std::vector<double> fit_rms;         ///< [-]
+    double omega = 0.0;                      ///< Omega of the transient runs [-]
+    std::vector<double> C;                   ///< dimensionless damping [-]
+    std::vector<std::int32_t> status;        ///< table::CaseStatus
+    std::vector<double> numerical_error;     ///< estimated numerical part of C [-]
+    std::vector<double> fit_rms;             ///< [-]
+    std::vector<std::int32_t> estimate_grid; ///< grid of the spatial error estimate, 0 = none; empty when
+                                             ///< the table predates the dataset [-]
 };
 
 class EhlTable {

@@ -40,6 +40,8 @@ inline constexpr const char* damping_status = "/damping/status"; ///< CaseStatus
 inline constexpr const char* damping_numerical =
     "/damping/numerical_error";                                    ///< estimated numerical part of C [-]
 inline constexpr const char* damping_fit_rms = "/damping/fit_rms"; ///< rms misfit of the eq 8 fit [-]
+inline constexpr const char* damping_estimate_grid =
+    "/damping/estimate_grid"; ///< grid of the spatial error estimate (int32; 0 = none; optional) [-]
 inline constexpr const char* damping_group = "/damping";
 inline constexpr const char* attr_omega = "omega"; ///< on /damping: Omega of the runs [-]
 

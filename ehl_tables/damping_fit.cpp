@@ -346,11 +346,20 @@ DampingEstimate estimate_damping(const DampingSettings& st, DampingRunResult* ba
         if (!e.fine_time.ok) return fail(e.fine_time, "time-step");
         TransientProblem cs = base;
         cs.steady.grid = nc;
-        e.coarse_space = run_damping(cs, st.spring_points).summary;
-        if (!e.coarse_space.ok) return fail(e.coarse_space, "coarse-grid");
-        const double rho = static_cast<double>(base.steady.grid - 1) / (nc - 1); // h_coarse/h
+        e.space_run = run_damping(cs, st.spring_points).summary;
+        if (!e.space_run.ok && st.refine_on_coarse_failure) {
+            const DampingRun coarse = e.space_run;
+            cs.steady.grid = 2 * base.steady.grid - 1;
+            e.space_run = run_damping(cs, st.spring_points).summary;
+            if (!e.space_run.ok)
+                return fail(e.space_run,
+                            ("refined-grid (the coarse-grid run failed: " + coarse.reason + ")").c_str());
+        }
+        if (!e.space_run.ok) return fail(e.space_run, "coarse-grid");
+        const double rho = static_cast<double>(base.steady.grid - 1) /
+                           (e.space_run.grid - 1); // h_s/h: 2 coarse, 1/2 refined
         e.time_part = (e.base.C - e.fine_time.C) / (1.0 - st.dt_ratio * st.dt_ratio);
-        e.space_part = (e.coarse_space.C - e.base.C) / (rho * rho - 1.0);
+        e.space_part = (e.space_run.C - e.base.C) / (rho * rho - 1.0);
         e.numerical_error = e.time_part + e.space_part;
     }
     e.C_extrapolated = e.C - e.numerical_error;

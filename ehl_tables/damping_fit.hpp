@@ -131,23 +131,25 @@ DampingRunResult run_damping(const TransientProblem& problem, int spring_points 
 
 /// Settings of a damping value with its numerical-error estimate.
 struct DampingSettings {
-    TransientProblem run;       ///< base run: contact, grid, Omega, lift, T_end, dt (0 = dX)
-    bool estimate_error = true; ///< also run the finer time step and the coarser grid
-    int coarse_grid = 0;        ///< grid of the spatial estimate; 0 = (grid + 1)/2 [-]
-    double dt_ratio = 0.5;      ///< time step of the temporal estimate = dt_ratio * dt [-]
-    double flag_fraction = 0.2; ///< flag when |numerical part| > flag_fraction * C [-]
-    int spring_points = 5;      ///< steady solves for the spring of each grid [-]
+    TransientProblem run;                 ///< base run: contact, grid, Omega, lift, T_end, dt (0 = dX)
+    bool estimate_error = true;           ///< also run the finer time step and the coarser grid
+    int coarse_grid = 0;                  ///< grid of the spatial estimate; 0 = (grid + 1)/2 [-]
+    bool refine_on_coarse_failure = true; ///< if the coarse-grid run fails (it cannot resolve the film at
+                                          ///< high M), estimate the spatial error on the grid 2 grid - 1
+    double dt_ratio = 0.5;                ///< time step of the temporal estimate = dt_ratio * dt [-]
+    double flag_fraction = 0.2;           ///< flag when |numerical part| > flag_fraction * C [-]
+    int spring_points = 5;                ///< steady solves for the spring of each grid [-]
 };
 
 /// A damping value with its estimated numerical part.
 struct DampingEstimate {
     DampingRun base;         ///< grid, dt
     DampingRun fine_time;    ///< grid, dt_ratio * dt (estimate_error only)
-    DampingRun coarse_space; ///< coarse grid, dt (estimate_error only)
+    DampingRun space_run;    ///< coarse grid (or the refined grid, see DampingSettings), dt
     double C = 0.0;          ///< C of the base run [-]
     double time_part = 0.0;  ///< estimated temporal error of C: (C_base - C_fine)/(1 - dt_ratio^2) [-]
-    double space_part =
-        0.0; ///< estimated spatial error of C: (C_coarse - C_base)/(rho^2 - 1), rho = h_c/h [-]
+    double space_part = 0.0; ///< estimated spatial error of C: (C_s - C_base)/(rho^2 - 1), rho = h_s/h, from
+                             ///< space_run (rho = 2 on the coarse grid, 1/2 on the refined one) [-]
     double numerical_error = 0.0; ///< time_part + space_part: estimated numerical part of C [-]
     double C_extrapolated = 0.0;  ///< C - numerical_error [-]
     double fit_rms = 0.0;         ///< rms misfit of the base fit [-]

@@ -80,6 +80,10 @@ const common::ConfigSchema& sweep_schema() {
         s.boolean(
             "damping.estimate_error", true,
             "estimate the numerical part of C from a second time step and a coarser grid (3 runs per value)");
+        s.boolean(
+            "damping.refine_estimate", true,
+            "where the coarse-grid run fails (film not resolved at high M), estimate the spatial part on "
+            "the refined grid 2 grid - 1 instead");
         s.integer("damping.spring_points", dd.spring_points,
                   "steady solves of the self-consistent spring per grid", 2, 20);
         return s;
@@ -153,6 +157,7 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
     d.t_end = cfg.real("damping.t_end");
     d.flag_fraction = cfg.real("damping.flag_fraction");
     d.estimate_error = cfg.boolean("damping.estimate_error");
+    d.refine_estimate = cfg.boolean("damping.refine_estimate");
     d.spring_points = static_cast<int>(cfg.integer("damping.spring_points"));
     if (d.enabled) {
         const int g = d.grid > 0 ? d.grid : p.grid;

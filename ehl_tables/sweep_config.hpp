@@ -27,8 +27,9 @@ struct DampingSweep {
     double lift = 0.05;               ///< release lift of Delta [-]
     double t_end = 10.0;              ///< end time of each run (the fit window) [-]
     double flag_fraction = 0.2;       ///< flag C when |numerical part| > flag_fraction * C [-]
-    bool estimate_error = true; ///< run the two extra discretizations (else numerical_error = 0, unflagged)
-    int spring_points = 5;      ///< steady solves of the self-consistent spring per grid [-]
+    bool estimate_error = true;  ///< run the two extra discretizations (else numerical_error = 0, unflagged)
+    bool refine_estimate = true; ///< spatial estimate on grid 2n - 1 where the coarse-grid run fails
+    int spring_points = 5;       ///< steady solves of the self-consistent spring per grid [-]
 };
 
 struct SweepConfig {

@@ -54,6 +54,7 @@ std::string to_json_line(const CaseRecord& r) {
         j["time_part"] = r.time_part;
         j["space_part"] = r.space_part;
         j["fit_rms"] = r.fit_rms;
+        j["space_grid"] = r.space_grid;
     }
     return j.dump() + "\n";
 }
@@ -89,6 +90,7 @@ bool from_json_line(const std::string& line, CaseRecord& r) {
             r.time_part = j.at("time_part").get<double>();
             r.space_part = j.at("space_part").get<double>();
             r.fit_rms = j.at("fit_rms").get<double>();
+            r.space_grid = j.value("space_grid", 0); // absent in journals of earlier versions
         }
     } catch (const nlohmann::json::exception&) {
         return false;

@@ -98,6 +98,7 @@ CaseRecord run_damping_case(const SweepConfig& cfg, const CaseSpec& spec) {
     ds.run.t_end = d.t_end;
     ds.run.dt = d.dt;
     ds.estimate_error = d.estimate_error;
+    ds.refine_on_coarse_failure = d.refine_estimate;
     ds.coarse_grid = d.coarse_grid;
     ds.dt_ratio = d.dt_ratio;
     ds.flag_fraction = d.flag_fraction;
@@ -109,6 +110,7 @@ CaseRecord run_damping_case(const SweepConfig& cfg, const CaseSpec& spec) {
         r.numerical_error = e.numerical_error;
         r.time_part = e.time_part;
         r.space_part = e.space_part;
+        r.space_grid = ds.estimate_error ? e.space_run.grid : 0;
         r.fit_rms = e.fit_rms;
         r.delta_inf = e.base.delta_inf;
         r.reason = e.reason;
@@ -220,6 +222,7 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
         d.C.assign(tab.size(), 0.0);
         d.numerical_error.assign(tab.size(), 0.0);
         d.fit_rms.assign(tab.size(), 0.0);
+        d.estimate_grid.assign(tab.size(), 0);
         d.status.assign(tab.size(), static_cast<std::int32_t>(t::CaseStatus::not_computed));
         tab.damping = std::move(d);
     }
@@ -234,6 +237,7 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
             tab.damping->C[i] = r.C;
             tab.damping->numerical_error[i] = r.numerical_error;
             tab.damping->fit_rms[i] = r.fit_rms;
+            tab.damping->estimate_grid[i] = r.space_grid;
             tab.damping->status[i] = r.status;
             continue;
         }

@@ -37,6 +37,7 @@ struct CaseRecord {
     double C = 0;                         ///< fitted damping of the base run (eq 9) [-]
     double numerical_error = 0;           ///< estimated numerical part of C [-]
     double time_part = 0, space_part = 0; ///< its temporal and spatial parts [-]
+    int space_grid = 0;                   ///< grid of the spatial-estimate run (0 = none) [-]
     double fit_rms = 0;                   ///< rms misfit of the base fit [-]
 };
 

@@ -217,6 +217,13 @@ int run_info(const std::string& path, bool json) {
                 .add(worst);
         }
         std::cout << dc.pretty();
+        if (!d.estimate_grid.empty()) {
+            std::size_t refined = 0;
+            for (std::size_t i = 0; i < d.estimate_grid.size(); ++i)
+                if (d.estimate_grid[i] > tab.meta.grid) ++refined;
+            std::printf("  spatial error estimates on the refined grid (the coarse-grid run failed): %zu\n",
+                        refined);
+        }
     }
     if (!tab.meta.failures.empty()) std::printf("  failures:\n%s", tab.meta.failures.c_str());
     return 0;

@@ -66,7 +66,8 @@ TransientCommand::TransientCommand(CLI::App& app) : s_(std::make_unique<State>()
                 "check run without the squeeze term d(rho H)/dT: no physical damping, the fit measures the "
                 "method's own damping");
     c->add_flag("--error-estimate", s.estimate_error,
-                "also run dT * dt-ratio and the coarse grid: numerical part of C (Richardson), flag > 20 %");
+                "also run dT * dt-ratio and the coarse grid (the refined grid 2 grid - 1 where the coarse "
+                "run fails): numerical part of C (Richardson), flag > 20 %");
     c->add_option("--coarse-grid", s.coarse_grid,
                   "grid of the spatial error estimate (default (grid + 1)/2)");
     c->add_option("--dt-ratio", s.dt_ratio, "time step ratio of the temporal error estimate")
@@ -183,7 +184,7 @@ nlohmann::json summary_json(const TransientProblem& p, const DampingRunResult& r
         j["status"] = common::table::to_string(static_cast<common::table::CaseStatus>(est->status));
         j["status_code"] = est->status;
         j["status_reason"] = est->reason;
-        j["runs"] = {run_json(est->base), run_json(est->fine_time), run_json(est->coarse_space)};
+        j["runs"] = {run_json(est->base), run_json(est->fine_time), run_json(est->space_run)};
         j["cpu_s"] = est->cpu_s;
     } else {
         j["cpu_s"] = r.summary.cpu_s;
@@ -325,7 +326,7 @@ int TransientCommand::run() {
                 "  numerical part of C: %.3g (time %.3g from dT*%g: C = %.6g; space %.3g from grid %d: C = "
                 "%.6g) -> C_extrapolated %.6g, status %s%s%s\n",
                 est.numerical_error, est.time_part, s.dt_ratio, est.fine_time.C, est.space_part,
-                est.coarse_space.grid, est.coarse_space.C, est.C_extrapolated,
+                est.space_run.grid, est.space_run.C, est.C_extrapolated,
                 common::table::to_string(static_cast<common::table::CaseStatus>(est.status)),
                 est.reason.empty() ? "" : ": ", est.reason.c_str());
         if (!ok)

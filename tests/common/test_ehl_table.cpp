@@ -120,6 +120,8 @@ TEST(EhlTable, SchemaRoundTrip) {
     d.status.assign(t.size(), 0);
     d.numerical_error.assign(t.size(), 1e-4);
     d.fit_rms.assign(t.size(), 1e-3);
+    d.estimate_grid.assign(t.size(), 65);
+    d.estimate_grid[7] = 257;
     t.damping = d;
     const fs::path p = temp("roundtrip.h5");
     t.write(p);
@@ -136,6 +138,7 @@ TEST(EhlTable, SchemaRoundTrip) {
     EXPECT_DOUBLE_EQ(r.meta.alpha_ref, 1e-8);
     ASSERT_TRUE(r.damping.has_value());
     EXPECT_DOUBLE_EQ(r.damping->omega, 5.13);
+    EXPECT_EQ(r.damping->estimate_grid, d.estimate_grid);
     EXPECT_EQ(r.converged_count(), t.size() - 1);
 }
 

@@ -255,13 +255,35 @@ TEST(DampingFit, ErrorEstimateOnCoarseGrids) {
     ASSERT_NE(e.status, 2) << e.reason;
     std::printf("M = 50, L = 5, 65^2: C = %.5f, time part %.2e (dT/2: %.5f), space part %.2e (33^2: %.5f), "
                 "status %d %s\n",
-                e.C, e.time_part, e.fine_time.C, e.space_part, e.coarse_space.C, e.status, e.reason.c_str());
-    EXPECT_TRUE(e.base.ok && e.fine_time.ok && e.coarse_space.ok);
-    EXPECT_EQ(e.coarse_space.grid, 33);
+                e.C, e.time_part, e.fine_time.C, e.space_part, e.space_run.C, e.status, e.reason.c_str());
+    EXPECT_TRUE(e.base.ok && e.fine_time.ok && e.space_run.ok);
+    EXPECT_EQ(e.space_run.grid, 33);
     EXPECT_DOUBLE_EQ(e.fine_time.dt, 0.05);
     EXPECT_DOUBLE_EQ(e.time_part, (e.base.C - e.fine_time.C) / 0.75);
-    EXPECT_DOUBLE_EQ(e.space_part, (e.coarse_space.C - e.base.C) / 3.0);
+    EXPECT_DOUBLE_EQ(e.space_part, (e.space_run.C - e.base.C) / 3.0);
     EXPECT_DOUBLE_EQ(e.numerical_error, e.time_part + e.space_part);
     EXPECT_EQ(e.status == 4, std::fabs(e.numerical_error) > 0.2 * e.C);
     EXPECT_GT(e.C, 0.0);
+}
+
+TEST(DampingFit, ErrorEstimateFallsBackToRefinedGrid) {
+    // M = 200, L = 10 cannot be resolved on 33^2 (the coarse grid of a 65^2 base): the spatial part then
+    // comes from the refined grid 129^2, with rho = h_s/h = 1/2 in the Richardson formula
+    DampingSettings ds;
+    ds.run.steady.M = 200.0;
+    ds.run.steady.L = 10.0;
+    ds.run.steady.grid = 65;
+    ds.run.omega = 5.13;
+    ds.run.t_end = 1.0;
+    ds.run.dt = 0.1;
+    ds.spring_points = 3;
+    const DampingEstimate e = estimate_damping(ds);
+    ASSERT_TRUE(e.base.ok && e.fine_time.ok && e.space_run.ok) << e.reason;
+    EXPECT_EQ(e.space_run.grid, 129);
+    EXPECT_DOUBLE_EQ(e.space_part, (e.space_run.C - e.base.C) / (0.25 - 1.0));
+    EXPECT_DOUBLE_EQ(e.numerical_error, e.time_part + e.space_part);
+    ds.refine_on_coarse_failure = false;
+    const DampingEstimate f = estimate_damping(ds);
+    EXPECT_EQ(f.status, 2);
+    EXPECT_NE(f.reason.find("coarse-grid run (grid 33"), std::string::npos) << f.reason;
 }

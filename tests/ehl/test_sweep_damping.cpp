@@ -93,6 +93,7 @@ TEST(SweepDamping, JournalRecordsRoundTripAndAssemble) {
     r.time_part = 1e-4 / 3.0;
     r.space_part = -2.0 / 7.0;
     r.fit_rms = 1.0 / 9.0;
+    r.space_grid = 257;
     r.reason = "estimated numerical part exceeds 20 %";
     r.attempts = 1;
     CaseRecord b;
@@ -105,7 +106,13 @@ TEST(SweepDamping, JournalRecordsRoundTripAndAssemble) {
     EXPECT_EQ(b.time_part, r.time_part);
     EXPECT_EQ(b.space_part, r.space_part);
     EXPECT_EQ(b.fit_rms, r.fit_rms);
+    EXPECT_EQ(b.space_grid, 257);
     EXPECT_EQ(b.reason, r.reason);
+    // a damping line of an earlier journal (no space_grid) reads back with 0
+    std::string old = to_json_line(r);
+    old.erase(old.find(",\"space_grid\":257"), std::string(",\"space_grid\":257").size());
+    ASSERT_TRUE(from_json_line(old, b));
+    EXPECT_EQ(b.space_grid, 0);
     // a stiffness line has no damping keys (the format of earlier journals) and reads back as stiffness
     CaseRecord s;
     s.spec = jobs[3];
@@ -130,6 +137,7 @@ TEST(SweepDamping, JournalRecordsRoundTripAndAssemble) {
     EXPECT_EQ(t.damping->numerical_error[i], r.numerical_error);
     EXPECT_EQ(t.damping->fit_rms[i], r.fit_rms);
     EXPECT_EQ(t.damping->status[i], r.status);
+    EXPECT_EQ(t.damping->estimate_grid[i], 257);
     EXPECT_EQ(t.damping->status[0], -1);
     EXPECT_EQ(t.status[3], 0);
     EXPECT_EQ(t.status[i], -1); // the stiffness case of that entry was not in the records
