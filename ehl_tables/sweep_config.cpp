@@ -203,13 +203,17 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
                 }
             }
     s.effective_toml = cfg.to_toml();
-    s.stiffness_toml = s.effective_toml.substr(0, s.effective_toml.find("\n[damping]\n"));
+    s.stiffness_toml = without_damping_section(s.effective_toml);
     // stiffness-only sweeps keep the config text (and journal fingerprint) of earlier versions
     if (!d.enabled) s.effective_toml = s.stiffness_toml;
     return s;
 }
 
 } // namespace
+
+std::string without_damping_section(const std::string& effective_toml) {
+    return effective_toml.substr(0, effective_toml.find("\n[damping]\n"));
+}
 
 std::string SweepConfig::grid_rule() const {
     std::string r = std::to_string(solver.grid) + "^2";

@@ -173,7 +173,7 @@ std::string failure_key(const CaseSpec& c) {
 
 std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, const common::EhlTable& tab,
                                                      const std::string& source) {
-    if (tab.meta.sweep_config != cfg.stiffness_toml)
+    if (without_damping_section(tab.meta.sweep_config) != cfg.stiffness_toml) // a table with damping too
         throw common::Error("--stiffness-from " + source +
                             ": the table was made with a different sweep config (axes or solver settings); "
                             "its stored config text must equal this config without [damping]");

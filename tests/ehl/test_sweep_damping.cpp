@@ -225,6 +225,11 @@ TEST(SweepDamping, StiffnessFromAFinishedTableIsReproducedExactly) {
     EXPECT_EQ(combined.status, original.status);
     EXPECT_EQ(combined.meta.failures, original.meta.failures);
     EXPECT_NE(original.meta.failures.find("stagnated (case 3)"), std::string::npos);
+    // a table that already has a damping section seeds a new damping run (other damping settings) too
+    const SweepConfig redo =
+        parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [1.0]\nrefine_estimate = false\n", "s");
+    const std::vector<CaseRecord> again = stiffness_records_from_table(redo, combined, "combined.h5");
+    EXPECT_EQ(assemble_table(redo, again).delta_inf, original.delta_inf);
     // a table made with other solver settings is refused, naming the option and the file
     const SweepConfig other = parse_sweep_config(
         "[axes]\nM = [10.0, 20.0, 40.0]\nL = [2.5, 10.0]\nkappa = [0.5, 1.0]\n[solver]\ngrid = 65\n"
