@@ -6,7 +6,8 @@
 #   --resume       continue an interrupted run from its journal
 #   --damping-only keep the stiffness cases of the existing table and compute only the damping jobs
 #                  (ehl_tables sweep --stiffness-from; the [solver]/[axes] settings must be unchanged)
-# Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs) 2060 s, 2 ranks.
+# Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs, 15 with the 257^2
+# refined error estimate) 3336 s, 2 ranks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ranks="$(nproc)"

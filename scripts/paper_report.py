@@ -192,14 +192,17 @@ def main():
     if rows:
         md.append("## C against eq 11 (Figure 8 points, kappa = 1, Omega = 5.13)\n")
         md.append("| M | L | C ours | numerical part | C eq 11 | ours / eq 11 | status |\n|---|---|---|---|---|---|---|")
-        rs = []
+        rs, rs_in = [], []  # all points; those in the target range M in [19.9, 500] (the 19.9 node ~ 20)
         for M_, L_, C_, e_, s_ in sorted(rows, key=lambda r: (r[1], r[0])):
             q = C_ / eq11(M_, L_)
             rs.append(q)
+            if 19.0 <= M_ <= 500.0 and L_ <= 10.0:
+                rs_in.append(q)
             key[f"fig8.C.M{M_:.4g}.L{L_:g}"] = float(C_)
             md.append(f"| {M_:.4g} | {L_:g} | {C_:.3g} | {e_:.2g} | {eq11(M_, L_):.3g} | {q:.3g} | {s_} |")
-        md.append(f"\nours / eq 11 over {len(rs)} points: {min(rs):.3g} .. {max(rs):.3g} (issue 6 target: within "
-                  "30 % for M in [20, 500], L in [0, 10]).\n")
+        md.append(f"\nours / eq 11 over {len(rs)} points: {min(rs):.3g} .. {max(rs):.3g}"
+                  + (f"; over the {len(rs_in)} points with M <= 500: {min(rs_in):.3g} .. {max(rs_in):.3g}" if rs_in else "")
+                  + " (issue 6 target: within 30 % for M in [20, 500], L in [0, 10]).\n")
 
     # --- Figure 10 numbers
     sw = read_csv(os.path.join(d, "bearing", "sweep", "sweep.csv"))
