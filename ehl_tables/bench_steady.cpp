@@ -1,8 +1,8 @@
 // Benchmark of the steady EHL solver (issue 3, item 6).
-//   ehl_bench                     : table of wall/CPU time, cycles and work units per solve at 65^2 .. 513^2
-//   for
-//                                   (M, L) = (200, 10), kappa = 1 and 0.1 (best of `repeats` runs; the first,
-//                                   cold run includes FFTW planning and is reported separately).
+//   ehl_bench                     : table of wall/CPU time, cycles and work units per solve at 65^2 ..
+//                                   513^2 for (M, L) = (200, 10), kappa = 1 and 0.1 (best of `repeats` runs;
+//                                   the first, cold run includes FFTW planning and first memory touch and is
+//                                   reported separately).
 //   ehl_bench M L kappa grid [max_cycles] : one solve, one summary line (diagnostics; EHL_* environment
 //                                   variables override solver settings, see below).
 #include "ehl_tables/heap_policy.hpp"

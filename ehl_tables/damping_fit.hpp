@@ -145,7 +145,7 @@ struct DampingSettings {
 struct DampingEstimate {
     DampingRun base;         ///< grid, dt
     DampingRun fine_time;    ///< grid, dt_ratio * dt (estimate_error only)
-    DampingRun space_run;    ///< coarse grid (or the refined grid, see DampingSettings), dt
+    DampingRun space_run;    ///< coarse grid (or refined, see DampingSettings), dt (estimate_error only)
     double C = 0.0;          ///< C of the base run [-]
     double time_part = 0.0;  ///< estimated temporal error of C: (C_base - C_fine)/(1 - dt_ratio^2) [-]
     double space_part = 0.0; ///< estimated spatial error of C: (C_s - C_base)/(rho^2 - 1), rho = h_s/h, from

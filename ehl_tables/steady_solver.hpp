@@ -56,9 +56,9 @@ struct SteadyProblem {
     double delta_relax = 0.1;    ///< under-relaxation of the Delta update on the coarsest grid [-]
     bool delta_in_cycle = false; ///< true: Delta updated on the coarsest grid inside the cycle (FAS);
                                  ///< false: outer secant update after each finest-grid cycle [-]
-    double delta_outer_relax = 0.7;         ///< relaxation of the outer secant Delta update [-]
-    double delta_min_slope = 0.05;          ///< lower bound of the secant slope d(load)/d(Delta) [-] (lowered
-                                            ///< to 1.5/Hc for estimated films Hc > 30)
+    double delta_outer_relax = 0.7; ///< relaxation of the outer secant Delta update [-]
+    double delta_min_slope = 0.05;  ///< lower bound of the secant slope d(load)/d(Delta) [-] (for
+                                    ///< estimated films > 30 it falls to 0.5/|Delta| when Delta < -10)
     bool correction_mask_neighbours = true; ///< no coarse-grid correction at nodes next to cavitation
     bool line_search = false;        ///< damp/reject coarse-grid corrections that increase the fine residual
     double line_search_growth = 1.0; ///< accepted growth of (mean |res| + |load residual|) [-]

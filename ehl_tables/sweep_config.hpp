@@ -60,10 +60,10 @@ struct SweepConfig {
 /// The sweep config schema (every key with unit, default, range, doc).
 const common::ConfigSchema& sweep_schema();
 
-/// Reads and validates a sweep config; throws common::Error naming the key and its file position.
 /// An effective sweep config text without its [damping] section (what a reusable stiffness table records).
 std::string without_damping_section(const std::string& effective_toml);
 
+/// Reads and validates a sweep config; throws common::Error naming the key and its file position.
 SweepConfig load_sweep_config(const std::filesystem::path& path,
                               const std::vector<std::string>& overrides = {});
 SweepConfig parse_sweep_config(const std::string& text, const std::string& source,

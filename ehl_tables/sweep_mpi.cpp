@@ -143,8 +143,8 @@ struct OverheadClock {
 
 /// Runs one case and journals it; accumulates the time spent outside run_case.
 template <class AfterJournal>
-std::int32_t run_and_journal(const SweepConfig& cfg, const CaseSpec& spec, SweepJournal& j, KillSwitch& kill,
-                             OverheadClock& clock, AfterJournal&& after) {
+void run_and_journal(const SweepConfig& cfg, const CaseSpec& spec, SweepJournal& j, KillSwitch& kill,
+                     OverheadClock& clock, AfterJournal&& after) {
     const auto t0 = std::chrono::steady_clock::now();
     const CaseRecord r = run_case(cfg, spec);
     const auto t1 = std::chrono::steady_clock::now();
@@ -155,7 +155,6 @@ std::int32_t run_and_journal(const SweepConfig& cfg, const CaseSpec& spec, Sweep
     clock.solve_s += std::chrono::duration<double>(t1 - t0).count();
     clock.outside_s += std::chrono::duration<double>(t2 - t1).count();
     ++clock.cases;
-    return r.status;
 }
 
 void work_locally(const SweepConfig& cfg, const std::vector<CaseSpec>& cases, Queue& q, SweepJournal& j,

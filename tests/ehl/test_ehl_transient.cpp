@@ -240,17 +240,24 @@ TEST(DampingFit, NewmarkModelWithoutDampingConservesEnergy) {
     EXPECT_LT(drift, 2e-3 * e0);
 }
 
+namespace {
+/// Cheap error-estimate settings: 65^2 base at Omega = 5.13, dT = 0.1 (and 0.05), to T = t_end.
+DampingSettings cheap_estimate(double M, double L, double t_end) {
+    DampingSettings ds;
+    ds.run.steady.M = M;
+    ds.run.steady.L = L;
+    ds.run.steady.grid = 65;
+    ds.run.omega = 5.13;
+    ds.run.t_end = t_end;
+    ds.run.dt = 0.1;
+    return ds;
+}
+} // namespace
+
 TEST(DampingFit, ErrorEstimateOnCoarseGrids) {
     // the Richardson bookkeeping on a cheap case: 65^2 base, 33^2 is too coarse for M = 200, so a lighter
     // load (M = 50, L = 5) with base 65^2, coarse 33^2, dT = 0.1 and 0.05, T = 2
-    DampingSettings ds;
-    ds.run.steady.M = 50.0;
-    ds.run.steady.L = 5.0;
-    ds.run.steady.grid = 65;
-    ds.run.omega = 5.13;
-    ds.run.t_end = 2.0;
-    ds.run.dt = 0.1;
-    const DampingEstimate e = estimate_damping(ds);
+    const DampingEstimate e = estimate_damping(cheap_estimate(50.0, 5.0, 2.0));
     ASSERT_GE(e.status, 0) << e.reason;
     ASSERT_NE(e.status, 2) << e.reason;
     std::printf("M = 50, L = 5, 65^2: C = %.5f, time part %.2e (dT/2: %.5f), space part %.2e (33^2: %.5f), "
@@ -269,13 +276,7 @@ TEST(DampingFit, ErrorEstimateOnCoarseGrids) {
 TEST(DampingFit, ErrorEstimateFallsBackToRefinedGrid) {
     // M = 200, L = 10 cannot be resolved on 33^2 (the coarse grid of a 65^2 base): the spatial part then
     // comes from the refined grid 129^2, with rho = h_s/h = 1/2 in the Richardson formula
-    DampingSettings ds;
-    ds.run.steady.M = 200.0;
-    ds.run.steady.L = 10.0;
-    ds.run.steady.grid = 65;
-    ds.run.omega = 5.13;
-    ds.run.t_end = 1.0;
-    ds.run.dt = 0.1;
+    DampingSettings ds = cheap_estimate(200.0, 10.0, 1.0);
     ds.spring_points = 3;
     const DampingEstimate e = estimate_damping(ds);
     ASSERT_TRUE(e.base.ok && e.fine_time.ok && e.space_run.ok) << e.reason;
