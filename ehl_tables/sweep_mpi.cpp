@@ -283,22 +283,41 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
             common::write_text_atomic(common::temporary_path_for(out).string() + ".probe", "probe\n");
             std::filesystem::remove(common::temporary_path_for(out).string() + ".probe");
             std::vector<CaseRecord> seed;
+            std::size_t seeded_stiffness = 0;
+            if (o.resume && (!o.stiffness_from.empty() || !o.damping_from.empty()))
+                throw common::Error(
+                    std::string(o.stiffness_from.empty() ? "--damping-from" : "--stiffness-from") +
+                    " is for a new sweep; --resume continues from the journal");
             if (!o.stiffness_from.empty()) {
-                if (o.resume)
-                    throw common::Error(
-                        "--stiffness-from is for a new sweep; --resume continues from the journal");
                 seed = stiffness_records_from_table(cfg, common::EhlTable::read(o.stiffness_from),
                                                     o.stiffness_from);
+                seeded_stiffness = seed.size();
+            }
+            if (!o.damping_from.empty()) {
+                if (!cfg.damping.enabled)
+                    throw common::Error("--damping-from " + o.damping_from +
+                                        ": the sweep config has no enabled [damping] section");
+                DampingReuse reuse =
+                    damping_records_from_table(cfg, common::EhlTable::read(o.damping_from), o.damping_from);
+                if (!reuse.not_reused.empty())
+                    std::fprintf(stderr, "sweep: no damping jobs taken from %s: %s\n", o.damping_from.c_str(),
+                                 reuse.not_reused.c_str());
+                else
+                    std::fprintf(stderr, "sweep: %zu of %zu damping jobs taken from %s\n",
+                                 reuse.records.size(), cfg.damping_cases.size(), o.damping_from.c_str());
+                seed.insert(seed.end(), std::make_move_iterator(reuse.records.begin()),
+                            std::make_move_iterator(reuse.records.end()));
             }
             SweepJournal j = o.resume ? SweepJournal::resume(out, cfg) : SweepJournal::create(out, cfg);
-            if (!seed.empty()) { // journaled like finished cases, so a killed damping run resumes normally
+            if (!seed.empty()) { // journaled like finished cases, so a killed run resumes normally
                 j.open_part(-1);
                 for (const CaseRecord& r : seed)
                     j.append(r);
                 j.close_part();
-                std::fprintf(stderr, "sweep: %zu stiffness cases taken from %s\n", seed.size(),
-                             o.stiffness_from.c_str());
             }
+            if (!o.stiffness_from.empty())
+                std::fprintf(stderr, "sweep: %zu stiffness cases taken from %s\n", seeded_stiffness,
+                             o.stiffness_from.c_str());
             std::set<std::size_t> done;
             for (const CaseRecord& r : j.read_all())
                 done.insert(r.spec.index);

@@ -18,6 +18,7 @@ struct SweepOptions {
     std::string out;                    ///< table path (.h5)
     bool resume = false;                ///< continue an interrupted sweep from its journal
     std::string stiffness_from; ///< finished table whose stiffness cases are reused (a damping-only run)
+    std::string damping_from;   ///< finished table whose damping jobs are reused (same damping run settings)
 };
 
 /// Runs or resumes the sweep on all ranks of MPI_COMM_WORLD (a single process without mpirun). Returns

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <ctime>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace ehl {
@@ -171,24 +172,41 @@ std::string failure_key(const CaseSpec& c) {
 }
 } // namespace
 
-std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, const common::EhlTable& tab,
-                                                     const std::string& source) {
-    if (without_damping_section(tab.meta.sweep_config) != cfg.stiffness_toml) // a table with damping too
-        throw common::Error("--stiffness-from " + source +
-                            ": the table was made with a different sweep config (axes or solver settings); "
-                            "its stored config text must equal this config without [damping]");
-    if (tab.M() != cfg.M || tab.L() != cfg.L || tab.kappa() != cfg.kappa)
-        throw common::Error("--stiffness-from " + source + ": axes differ from the sweep config");
-    // failure reasons by case: "<key><status> (<reason>)"
+namespace {
+/// Failure reasons of a table by case key ("<failure_key>"), from its failures text: the stiffness lines, or
+/// with `damping` the lines that start with "damping: ".
+std::map<std::string, std::string> failure_reasons(const std::string& failures, bool damping) {
     std::map<std::string, std::string> reasons;
-    std::istringstream lines(tab.meta.failures);
+    std::istringstream lines(failures);
+    const std::string tag = "damping: ";
     for (std::string line; std::getline(lines, line);) {
-        if (line.rfind("damping: ", 0) == 0) continue;
+        const bool is_damping = line.rfind(tag, 0) == 0;
+        if (is_damping != damping) continue;
+        if (damping) line = line.substr(tag.size());
         const auto colon = line.find(": ");
         const auto open = line.find(" (", colon);
         if (colon == std::string::npos || open == std::string::npos || line.back() != ')') continue;
         reasons[line.substr(0, colon + 2)] = line.substr(open + 2, line.size() - open - 3);
     }
+    return reasons;
+}
+
+/// The table must come from a sweep with cfg's axes and solver settings (its config without [damping]).
+void require_same_stiffness_config(const SweepConfig& cfg, const common::EhlTable& tab,
+                                   const std::string& option, const std::string& source) {
+    if (without_damping_section(tab.meta.sweep_config) != cfg.stiffness_toml) // a table with damping too
+        throw common::Error(option + " " + source +
+                            ": the table was made with a different sweep config (axes or solver settings); "
+                            "its stored config text must equal this config without [damping]");
+    if (tab.M() != cfg.M || tab.L() != cfg.L || tab.kappa() != cfg.kappa)
+        throw common::Error(option + " " + source + ": axes differ from the sweep config");
+}
+} // namespace
+
+std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, const common::EhlTable& tab,
+                                                     const std::string& source) {
+    require_same_stiffness_config(cfg, tab, "--stiffness-from", source);
+    const std::map<std::string, std::string> reasons = failure_reasons(tab.meta.failures, false);
     std::vector<CaseRecord> out;
     for (const CaseSpec& c : enumerate_cases(cfg)) {
         if (c.kind != CaseKind::stiffness) continue;
@@ -210,6 +228,77 @@ std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, con
             r.reason = it != reasons.end() ? it->second : "";
         }
         out.push_back(std::move(r));
+    }
+    return out;
+}
+
+namespace {
+/// key -> value text of the [damping] section of an effective config text (empty if it has none).
+std::map<std::string, std::string> damping_section_keys(const std::string& effective_toml) {
+    std::map<std::string, std::string> keys;
+    const auto start = effective_toml.find("\n[damping]\n");
+    if (start == std::string::npos) return keys;
+    std::istringstream lines(effective_toml.substr(start + 11));
+    for (std::string line; std::getline(lines, line);) {
+        if (!line.empty() && line.front() == '[') break;
+        const auto eq = line.find(" = ");
+        if (eq != std::string::npos) keys[line.substr(0, eq)] = line.substr(eq + 3);
+    }
+    return keys;
+}
+} // namespace
+
+std::string damping_run_settings_difference(const std::string& a_toml, const std::string& b_toml) {
+    const std::set<std::string> selection = {"enabled", "kappa", "M_min", "M_max", "L_max"};
+    const auto a = damping_section_keys(a_toml), b = damping_section_keys(b_toml);
+    std::set<std::string> names;
+    for (const auto& kv : a)
+        names.insert(kv.first);
+    for (const auto& kv : b)
+        names.insert(kv.first);
+    std::string diff;
+    for (const std::string& k : names) {
+        if (selection.count(k)) continue;
+        const auto ia = a.find(k), ib = b.find(k);
+        if (ia == a.end() || ib == b.end() || ia->second != ib->second)
+            diff += (diff.empty() ? "damping." : ", damping.") + k;
+    }
+    return diff;
+}
+
+DampingReuse damping_records_from_table(const SweepConfig& cfg, const common::EhlTable& tab,
+                                        const std::string& source) {
+    require_same_stiffness_config(cfg, tab, "--damping-from", source);
+    DampingReuse out;
+    if (!cfg.damping.enabled) return out;
+    if (!tab.damping) {
+        out.not_reused = "the table has no damping section";
+        return out;
+    }
+    out.not_reused = damping_run_settings_difference(tab.meta.sweep_config, cfg.effective_toml);
+    if (!out.not_reused.empty()) {
+        out.not_reused = "its damping runs used other settings (" + out.not_reused + ")";
+        return out;
+    }
+    const std::map<std::string, std::string> reasons = failure_reasons(tab.meta.failures, true);
+    const common::TableDamping& d = *tab.damping;
+    for (const CaseSpec& c : enumerate_cases(cfg)) {
+        if (c.kind != CaseKind::damping) continue;
+        const std::size_t i = c.table_index;
+        if (d.status[i] == static_cast<std::int32_t>(t::CaseStatus::not_computed)) continue;
+        CaseRecord r;
+        r.spec = c;
+        r.status = d.status[i];
+        r.C = d.C[i];
+        r.numerical_error = d.numerical_error[i];
+        r.fit_rms = d.fit_rms[i];
+        r.space_grid = d.estimate_grid[i];
+        r.attempts = 1;
+        if (r.status != static_cast<std::int32_t>(t::CaseStatus::converged)) {
+            const auto it = reasons.find(failure_key(c));
+            r.reason = it != reasons.end() ? it->second : "";
+        }
+        out.records.push_back(std::move(r));
     }
     return out;
 }

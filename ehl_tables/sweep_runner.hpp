@@ -63,6 +63,26 @@ CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec);
 std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, const common::EhlTable& table,
                                                      const std::string& source);
 
+/// Names of the [damping] keys whose values differ between two effective sweep config texts, i.e. the
+/// settings that change the result of a damping job (comma-separated, empty when a job of one equals the
+/// same job of the other). The job selection keys (enabled, kappa, M_min, M_max, L_max) are not compared.
+std::string damping_run_settings_difference(const std::string& a_effective_toml,
+                                            const std::string& b_effective_toml);
+
+/// Damping jobs of cfg already present in a finished table (`ehl_tables sweep --damping-from`).
+struct DampingReuse {
+    std::vector<CaseRecord> records; ///< C, status, numerical_error, fit_rms, estimate grid, failure reason
+    std::string not_reused;          ///< why none were taken (empty if the settings matched)
+};
+
+/// The damping records of a finished table for the damping jobs of cfg that it holds, provided its axes and
+/// solver settings equal cfg's (else common::Error naming `source`) and its damping runs used the same
+/// settings (else none, with the reason): a sweep that adds kappa values, L or M to a damping section
+/// computes only the new jobs. The temporal/spatial split of the numerical part is not in the table and
+/// stays 0 in these records.
+DampingReuse damping_records_from_table(const SweepConfig& cfg, const common::EhlTable& table,
+                                        const std::string& source);
+
 /// The table of a sweep from its records (missing cases stay not_computed).
 common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRecord>& records);
 

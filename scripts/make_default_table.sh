@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Regenerates the shipped default EHL table configs/tables/ehl_default.h5 from configs/sweep_default.toml
 # with the sweep itself (stiffness cases and the kappa = 1 damping section).
-# usage: scripts/make_default_table.sh [ranks] [--resume | --damping-only]
+# usage: scripts/make_default_table.sh [ranks] [--resume | --damping-only | --add-damping]
 #   ranks          MPI ranks (default: number of cores)
 #   --resume       continue an interrupted run from its journal
 #   --damping-only keep the stiffness cases of the existing table and compute only the damping jobs
 #                  (ehl_tables sweep --stiffness-from; the [solver]/[axes] settings must be unchanged)
+#   --add-damping  keep the stiffness cases and the damping jobs the existing table holds, compute only the
+#                  damping jobs the config adds (more kappa, L or M; --damping-from; same damping run settings)
 # Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs, 15 with the 257^2
 # refined error estimate) 3336 s, 2 ranks.
 set -euo pipefail
@@ -17,6 +19,7 @@ for a in "$@"; do
     case "$a" in
         --resume) extra+=(--resume) ;;
         --damping-only) extra+=(--stiffness-from configs/tables/ehl_default.h5) ;;
+        --add-damping) extra+=(--stiffness-from configs/tables/ehl_default.h5 --damping-from configs/tables/ehl_default.h5) ;;
         *) echo "make_default_table: unknown argument '$a'" >&2; exit 2 ;;
     esac
 done

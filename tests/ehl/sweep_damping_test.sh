@@ -3,7 +3,8 @@
 # then killed (SIGKILL) after its two damping jobs and resumed on 2 MPI ranks; both tables must hold identical
 # stiffness and damping results (C, status, numerical_error, fit_rms). A stiffness-only config must keep the
 # journal fingerprint of earlier versions (the [damping] section is left out of it when disabled); damping
-# added to a finished stiffness table with --stiffness-from gives the same table.
+# added to a finished stiffness table with --stiffness-from gives the same table; --damping-from reuses the
+# damping jobs of a finished table and computes only those of an added kappa.
 # usage: sweep_damping_test.sh <ehl_tables> <workdir>
 set -euo pipefail
 exe="$1"
@@ -78,6 +79,24 @@ cp "$work/stiff.h5" "$work/added.h5"
 "$exe" sweep "$work/damp.toml" --out "$work/added.h5" --stiffness-from "$work/added.h5" 2>&1 | tee "$work/added.log"
 grep -q "4 stiffness cases taken from" "$work/added.log" || { echo "the stiffness cases were not reused"; exit 1; }
 compare "$work/one.h5" "$work/added.h5"
+echo "== damping for one more kappa added to the finished table (--stiffness-from and --damping-from)"
+sed 's/^kappa = \[1.0\]$/kappa = [0.5, 1.0]/' "$work/damp.toml" > "$work/damp2.toml"
+"$exe" sweep "$work/damp2.toml" --out "$work/grown.h5" --stiffness-from "$work/one.h5" --damping-from "$work/one.h5" 2>&1 | tee "$work/grown.log"
+grep -q "2 of 4 damping jobs taken from" "$work/grown.log" || { echo "the kappa = 1 damping jobs were not reused"; exit 1; }
+grep -q "4 stiffness cases taken from" "$work/grown.log" || { echo "the stiffness cases were not reused"; exit 1; }
+/usr/bin/python3 - "$work/one.h5" "$work/grown.h5" <<'PY'
+import sys, h5py, numpy as np
+a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
+for d in ["/damping/C", "/damping/status", "/damping/numerical_error", "/damping/fit_rms", "/damping/estimate_grid"]:
+    if not np.array_equal(a[d][()][1], b[d][()][1]):
+        sys.exit(f"kappa = 1 damping changed: {d}: {a[d][()][1]} vs {b[d][()][1]}")
+if not np.array_equal(a["/stiffness/delta_inf"][()], b["/stiffness/delta_inf"][()]):
+    sys.exit("stiffness changed")
+s = b["/damping/status"][()][0, 0]
+if (s == -1).any() or not (b["/damping/C"][()][0, 0] > 0).any():
+    sys.exit(f"kappa = 0.5 damping not computed: status {s}, C {b['/damping/C'][()][0, 0]}")
+print("kappa = 1 damping reused exactly; kappa = 0.5 computed: C", b["/damping/C"][()][0, 0], "status", s)
+PY
 echo "== --stiffness-from refuses a table of other solver settings"
 sed 's/^grid = 33/grid = 65/' "$work/damp.toml" > "$work/damp65.toml"
 set +e

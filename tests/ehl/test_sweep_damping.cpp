@@ -242,3 +242,84 @@ TEST(SweepDamping, StiffnessFromAFinishedTableIsReproducedExactly) {
         EXPECT_NE(std::string(e.what()).find("--stiffness-from t.h5"), std::string::npos) << e.what();
     }
 }
+
+TEST(SweepDamping, DampingFromATableReusesOnlyMatchingJobs) {
+    // `ehl_tables sweep --damping-from`: a sweep that adds kappa values to a damping section takes the jobs
+    // the table holds (values, status, failure reasons exactly) and computes only the new ones; a table whose
+    // damping runs used other settings gives none, naming the differing key
+    const SweepConfig one = parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [1.0]\n", "s");
+    std::vector<CaseRecord> recs;
+    for (const CaseSpec& j : enumerate_cases(one)) {
+        CaseRecord r;
+        r.spec = j;
+        r.status = 0;
+        r.delta_inf = 0.5;
+        r.hc = r.hmin = 0.1;
+        r.pmax = 1.0;
+        if (j.kind == CaseKind::damping) {
+            r.C = 0.01 + 1e-4 * j.table_index;
+            r.numerical_error = 0.05 * r.C;
+            r.fit_rms = 1e-3;
+            r.space_grid = j.iM == 2 ? 129 : 33;
+            if (j.iM == 0 && j.iL == 1) {
+                r.status = static_cast<std::int32_t>(common::table::CaseStatus::max_cycles);
+                r.reason = "step 12 stalled";
+            }
+        }
+        recs.push_back(r);
+    }
+    const common::EhlTable original = assemble_table(one, recs);
+    const SweepConfig two = parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [0.5, 1.0]\n", "s");
+    const DampingReuse reuse = damping_records_from_table(two, original, "t.h5");
+    EXPECT_EQ(reuse.not_reused, "");
+    ASSERT_EQ(reuse.records.size(), one.damping_cases.size());
+    ASSERT_EQ(two.damping_cases.size(), 2 * one.damping_cases.size());
+    std::vector<CaseRecord> seed = stiffness_records_from_table(two, original, "t.h5");
+    std::size_t new_jobs = 0;
+    for (const CaseSpec& j : enumerate_cases(two)) { // the jobs the sweep would still run: kappa = 0.5
+        if (j.kind != CaseKind::damping) continue;
+        bool reused = false;
+        for (const CaseRecord& r : reuse.records)
+            reused = reused || r.spec.index == j.index;
+        if (reused) continue;
+        EXPECT_EQ(j.kappa, 0.5);
+        CaseRecord r;
+        r.spec = j;
+        r.status = 0;
+        r.C = 0.02;
+        seed.push_back(r);
+        ++new_jobs;
+    }
+    EXPECT_EQ(new_jobs, one.damping_cases.size());
+    seed.insert(seed.end(), reuse.records.begin(), reuse.records.end());
+    const common::EhlTable combined = assemble_table(two, seed);
+    ASSERT_TRUE(combined.damping.has_value());
+    const std::size_t half = combined.size() / 2; // kappa = 1 is the second half (kappa slowest)
+    for (std::size_t i = half; i < combined.size(); ++i) {
+        EXPECT_EQ(combined.damping->C[i], original.damping->C[i]);
+        EXPECT_EQ(combined.damping->status[i], original.damping->status[i]);
+        EXPECT_EQ(combined.damping->numerical_error[i], original.damping->numerical_error[i]);
+        EXPECT_EQ(combined.damping->fit_rms[i], original.damping->fit_rms[i]);
+        EXPECT_EQ(combined.damping->estimate_grid[i], original.damping->estimate_grid[i]);
+    }
+    for (std::size_t i = 0; i < half; ++i)
+        EXPECT_EQ(combined.damping->C[i], combined.damping->status[i] == 0 ? 0.02 : 0.0);
+    EXPECT_EQ(combined.meta.failures, original.meta.failures); // the damping failure line with its reason
+    EXPECT_NE(original.meta.failures.find("damping: "), std::string::npos);
+    EXPECT_NE(original.meta.failures.find("step 12 stalled"), std::string::npos);
+    // other run settings: nothing reused, the key named
+    const SweepConfig other =
+        parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [0.5, 1.0]\nlift = 0.02\n", "s");
+    const DampingReuse none = damping_records_from_table(other, original, "t.h5");
+    EXPECT_TRUE(none.records.empty());
+    EXPECT_NE(none.not_reused.find("damping.lift"), std::string::npos) << none.not_reused;
+    // a table without damping gives none; one of other solver settings is refused
+    const DampingReuse empty =
+        damping_records_from_table(two, assemble_table(parse_sweep_config(axes, "s"), {}), "p.h5");
+    EXPECT_TRUE(empty.records.empty());
+    EXPECT_FALSE(empty.not_reused.empty());
+    std::string axes65 = axes;
+    axes65.replace(axes65.find("grid = 33"), 9, "grid = 65");
+    const SweepConfig grid65 = parse_sweep_config(axes65 + "[damping]\nenabled = true\n", "s");
+    EXPECT_THROW(damping_records_from_table(grid65, original, "t.h5"), common::Error);
+}
