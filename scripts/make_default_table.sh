@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the shipped default EHL table configs/tables/ehl_default.h5 from configs/sweep_default.toml
-# with the sweep itself (stiffness cases and the kappa = 1 damping section).
+# with the sweep itself (stiffness cases and the damping section of the kappa values in [damping]).
 # usage: scripts/make_default_table.sh [ranks] [--resume | --damping-only | --add-damping]
 #   ranks          MPI ranks (default: number of cores)
 #   --resume       continue an interrupted run from its journal
@@ -9,7 +9,7 @@
 #   --add-damping  keep the stiffness cases and the damping jobs the existing table holds, compute only the
 #                  damping jobs the config adds (more kappa, L or M; --damping-from; same damping run settings)
 # Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs, 15 with the 257^2
-# refined error estimate) 3336 s, 2 ranks.
+# refined error estimate) 3336 s, 2 ranks; --add-damping of kappa = 0.22 (78 jobs, the kappa = 1 ones reused) 2731 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ranks="$(nproc)"
