@@ -236,9 +236,10 @@ namespace {
 /// key -> value text of the [damping] section of an effective config text (empty if it has none).
 std::map<std::string, std::string> damping_section_keys(const std::string& effective_toml) {
     std::map<std::string, std::string> keys;
-    const auto start = effective_toml.find("\n[damping]\n");
+    const std::string header = "\n[damping]\n";
+    const auto start = effective_toml.find(header);
     if (start == std::string::npos) return keys;
-    std::istringstream lines(effective_toml.substr(start + 11));
+    std::istringstream lines(effective_toml.substr(start + header.size()));
     for (std::string line; std::getline(lines, line);) {
         if (!line.empty() && line.front() == '[') break;
         const auto eq = line.find(" = ");
