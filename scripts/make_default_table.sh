@@ -9,7 +9,8 @@
 #   --add-damping  keep the stiffness cases and the damping jobs the existing table holds, compute only the
 #                  damping jobs the config adds (more kappa, L or M; --damping-from; same damping run settings)
 # Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs, 15 with the 257^2
-# refined error estimate) 3336 s, 2 ranks; --add-damping of kappa = 0.22 (78 jobs, the kappa = 1 ones reused) 2731 s.
+# refined error estimate) 3336 s, 2 ranks; --add-damping of kappa = 0.22 and then 0.15 (78 jobs each, the
+# jobs already in the table reused) 2731 s and 3379 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ranks="$(nproc)"
