@@ -1,5 +1,6 @@
 #include "ehl_tables/heap_policy.hpp"
 
+#include <cstddef> // also defines __GLIBC__ (features.h), tested below
 #include <cstdint>
 #if defined(__GLIBC__)
 #include <malloc.h>
