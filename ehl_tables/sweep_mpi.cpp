@@ -294,9 +294,6 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
                 seeded_stiffness = seed.size();
             }
             if (!o.damping_from.empty()) {
-                if (!cfg.damping.enabled)
-                    throw common::Error("--damping-from " + o.damping_from +
-                                        ": the sweep config has no enabled [damping] section");
                 DampingReuse reuse =
                     damping_records_from_table(cfg, common::EhlTable::read(o.damping_from), o.damping_from);
                 if (!reuse.not_reused.empty())

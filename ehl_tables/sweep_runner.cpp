@@ -191,6 +191,14 @@ std::map<std::string, std::string> failure_reasons(const std::string& failures, 
     return reasons;
 }
 
+/// Failure reason of case c with the given status (empty if converged or not recorded).
+std::string reason_for(const std::map<std::string, std::string>& reasons, const CaseSpec& c,
+                       std::int32_t status) {
+    if (status == static_cast<std::int32_t>(t::CaseStatus::converged)) return "";
+    const auto it = reasons.find(failure_key(c));
+    return it != reasons.end() ? it->second : "";
+}
+
 /// The table must come from a sweep with cfg's axes and solver settings (its config without [damping]).
 void require_same_stiffness_config(const SweepConfig& cfg, const common::EhlTable& tab,
                                    const std::string& option, const std::string& source) {
@@ -223,10 +231,7 @@ std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, con
         r.residual = tab.residual[i];
         r.wall_s = tab.wall_s[i];
         r.attempts = 1;
-        if (r.status != static_cast<std::int32_t>(t::CaseStatus::converged)) {
-            const auto it = reasons.find(failure_key(c));
-            r.reason = it != reasons.end() ? it->second : "";
-        }
+        r.reason = reason_for(reasons, c, r.status);
         out.push_back(std::move(r));
     }
     return out;
@@ -270,8 +275,10 @@ std::string damping_run_settings_difference(const std::string& a_toml, const std
 DampingReuse damping_records_from_table(const SweepConfig& cfg, const common::EhlTable& tab,
                                         const std::string& source) {
     require_same_stiffness_config(cfg, tab, "--damping-from", source);
+    if (!cfg.damping.enabled)
+        throw common::Error("--damping-from " + source +
+                            ": the sweep config has no enabled [damping] section");
     DampingReuse out;
-    if (!cfg.damping.enabled) return out;
     if (!tab.damping) {
         out.not_reused = "the table has no damping section";
         return out;
@@ -295,10 +302,7 @@ DampingReuse damping_records_from_table(const SweepConfig& cfg, const common::Eh
         r.fit_rms = d.fit_rms[i];
         r.space_grid = d.estimate_grid[i];
         r.attempts = 1;
-        if (r.status != static_cast<std::int32_t>(t::CaseStatus::converged)) {
-            const auto it = reasons.find(failure_key(c));
-            r.reason = it != reasons.end() ? it->second : "";
-        }
+        r.reason = reason_for(reasons, c, r.status);
         out.records.push_back(std::move(r));
     }
     return out;

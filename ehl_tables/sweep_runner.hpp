@@ -75,11 +75,11 @@ struct DampingReuse {
     std::string not_reused;          ///< why none were taken (empty if the settings matched)
 };
 
-/// The damping records of a finished table for the damping jobs of cfg that it holds, provided its axes and
-/// solver settings equal cfg's (else common::Error naming `source`) and its damping runs used the same
-/// settings (else none, with the reason): a sweep that adds kappa values, L or M to a damping section
-/// computes only the new jobs. The temporal/spatial split of the numerical part is not in the table and
-/// stays 0 in these records.
+/// The damping records of a finished table for the damping jobs of cfg that it holds. Throws common::Error
+/// naming `source` unless the table's axes and solver settings equal cfg's and cfg has an enabled [damping]
+/// section; gives none, with the reason, if the table's damping runs used other settings. A sweep that adds
+/// kappa values, L or M to a damping section so computes only the new jobs. The temporal/spatial split of
+/// the numerical part is not in the table and stays 0 in these records.
 DampingReuse damping_records_from_table(const SweepConfig& cfg, const common::EhlTable& table,
                                         const std::string& source);
 

@@ -322,4 +322,6 @@ TEST(SweepDamping, DampingFromATableReusesOnlyMatchingJobs) {
     axes65.replace(axes65.find("grid = 33"), 9, "grid = 65");
     const SweepConfig grid65 = parse_sweep_config(axes65 + "[damping]\nenabled = true\n", "s");
     EXPECT_THROW(damping_records_from_table(grid65, original, "t.h5"), common::Error);
+    // and so is a config without damping
+    EXPECT_THROW(damping_records_from_table(parse_sweep_config(axes, "s"), original, "t.h5"), common::Error);
 }
