@@ -127,7 +127,8 @@ int run_contact(const CommonOptions& o) {
                                    {"stiffness_dry_N_per_m", r.stiffness_dry},
                                    {"stiffness_ehl_N_per_m", r.stiffness_ehl},
                                    {"C_eq11", r.C_eq11},
-                                   {"c_eq11_Ns_per_m", r.c_eq11},
+                                   {"C", r.C},
+                                   {"c_Ns_per_m", r.c},
                                    {"alpha_ehl_deg", deg(r.alpha_ehl)},
                                    {"Q_ehl_N", r.load_ehl},
                                    {"flags", r.flags}});
@@ -141,7 +142,11 @@ int run_contact(const CommonOptions& o) {
                   << st.pretty() << "\nLubricated contacts over speed (contact law "
                   << to_string(cfg.contact.model == ContactModel::dry ? ContactModel::ehl_fit
                                                                       : cfg.contact.model)
-                  << "; C_eq11, c_eq11: the paper's eq 11):\n"
+                  << ", damping "
+                  << to_string(cfg.contact.damping == ContactDamping::table ? ContactDamping::table
+                                                                            : ContactDamping::eq11)
+                  << "; C_eq11: the paper's eq 11; C, c: the "
+                  << "damping the law uses, eq 9 - flag 16: eq 11 fallback where the table has none):\n"
                   << sp.pretty(4);
         if (!a.skipped_speeds.empty())
             std::cout << "(speed 0 rpm: no entrainment, the contacts are dry - see the static table)\n";

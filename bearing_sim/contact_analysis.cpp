@@ -59,7 +59,8 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
             row.stiffness_dry = common::hertz_contact(g, Q).stiffness;
             row.stiffness_ehl = r.stiffness;
             row.C_eq11 = common::damping_fit(mp.M, mp.L, common::MRange::power_law).value;
-            row.c_eq11 = r.damping;
+            row.c = r.damping;
+            row.C = r.damping / common::damping_dimensional(g, r.force, us, 1.0);
             row.alpha_ehl = e.contact_angle;
             row.load_ehl = e.ball_load;
             row.flags = r.flags;
@@ -118,7 +119,7 @@ common::Table static_table(const ContactAnalysis& a) {
 
 common::Table speed_table(const ContactAnalysis& a) {
     common::Table t({"speed_rpm", "race", "u_s_m_per_s", "M", "L", "delta_inf", "approach_ehl_m",
-                     "k_dry_N_per_m", "k_ehl_N_per_m", "C_eq11", "c_eq11_Ns_per_m", "alpha_ehl_deg",
+                     "k_dry_N_per_m", "k_ehl_N_per_m", "C_eq11", "C", "c_Ns_per_m", "alpha_ehl_deg",
                      "Q_ehl_N", "fit_flags"});
     for (const auto& r : a.rows)
         t.row()
@@ -132,7 +133,8 @@ common::Table speed_table(const ContactAnalysis& a) {
             .add(r.stiffness_dry)
             .add(r.stiffness_ehl)
             .add(r.C_eq11)
-            .add(r.c_eq11)
+            .add(r.C)
+            .add(r.c)
             .add(deg(r.alpha_ehl))
             .add(r.load_ehl)
             .add(static_cast<double>(r.flags));

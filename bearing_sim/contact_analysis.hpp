@@ -1,7 +1,8 @@
 #pragma once
 /// The `bearing_sim contact` analysis: the ball-raceway contacts of a bearing under pure axial load with
 /// rigid rings (Harris), their Hertzian quantities, and over a speed range the lubricated quantities
-/// (u_s, M, L, Delta_inf, dry and EHL stiffness, eq 11 damping) plus the rigid-ring EHL equilibrium.
+/// (u_s, M, L, Delta_inf, dry and EHL stiffness, eq 11 damping and the configured law's damping) plus the
+/// rigid-ring EHL equilibrium.
 
 #include "bearing_sim/bearing_config.hpp"
 #include "bearing_sim/rigid_ring.hpp"
@@ -34,7 +35,8 @@ struct ContactSpeedRow {
     double stiffness_dry; ///< [N/m]
     double stiffness_ehl; ///< [N/m]
     double C_eq11;        ///< dimensionless damping of eq 11 [-]
-    double c_eq11;        ///< damping constant [N s/m]
+    double C;             ///< dimensionless damping of the configured law (table where valid, else eq 11) [-]
+    double c;             ///< its damping constant, eq 9 [N s/m]
     double alpha_ehl;     ///< rigid-ring contact angle with EHL contacts [rad]
     double load_ehl;      ///< rigid-ring ball load with EHL contacts [N]
     unsigned flags;       ///< common::ContactFlag bits of the EHL law

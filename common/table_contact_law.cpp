@@ -18,8 +18,10 @@ EhlTableSource::EhlTableSource(EhlTable table, TableRangePolicy policy) : table_
     delta_inf_ =
         TableField(table_, table_.delta_inf, table_.status, TableField::Kind::approach, "delta_inf", policy);
     if (table_.damping) {
+        TableRangePolicy damping_policy = policy;
+        damping_policy.partial_stencil = true; // damping jobs cover only part of the (kappa, L) axes
         damping_ = TableField(table_, table_.damping->C, table_.damping->status, TableField::Kind::power,
-                              "damping C", policy);
+                              "damping C", damping_policy);
         has_damping_ = true;
     }
 }

@@ -10,12 +10,50 @@ namespace common {
 
 namespace {
 constexpr std::int32_t ok_status = static_cast<std::int32_t>(table::CaseStatus::converged);
+
+/// A value in the interpolation space (ln C) with its d/d ln M.
+struct SpaceValue {
+    double y = 0.0;
+    double dy = 0.0;
+    unsigned flags = 0;
+};
+
+/// Cubic Hermite interpolation along one axis x at t from the usable nodes near t: the two nodes bracketing
+/// t are required (one if t is on a node); the outer neighbours j - 1 and j + 2 are used when usable, else
+/// the slope there is one-sided. at(i, v) evaluates node i and returns false where it is unusable.
+template <class At>
+bool along_axis(const std::vector<double>& x, double t, At&& at, SpaceValue& out) {
+    const std::size_t n = x.size();
+    if (n == 1) return at(0, out);
+    const std::size_t j = static_cast<std::size_t>(find_interval(x, t));
+    if (t == x[j]) return at(j, out);
+    if (t == x[j + 1]) return at(j + 1, out);
+    SpaceValue v[4]; // v[k] is node j - 1 + k
+    if (!at(j, v[1]) || !at(j + 1, v[2])) return false;
+    const bool lower = j >= 1 && at(j - 1, v[0]);
+    const bool upper = j + 2 < n && at(j + 2, v[3]);
+    const std::size_t k0 = lower ? 0 : 1, k1 = upper ? 3 : 2;
+    std::vector<double> sub;
+    for (std::size_t k = k0; k <= k1; ++k)
+        sub.push_back(x[j + k - 1]);
+    const HermiteWeights w = hermite_weights(sub, t);
+    out = {};
+    for (int m = 0; m < w.count; ++m) {
+        const SpaceValue& vm = v[k0 + static_cast<std::size_t>(w.first + m)];
+        out.y += w.w[m] * vm.y;
+        out.dy += w.w[m] * vm.dy;
+        if (w.w[m] != 0.0) out.flags |= vm.flags;
+    }
+    return true;
 }
+} // namespace
 
 TableField::TableField(const EhlTable& t, const std::vector<double>& values,
                        const std::vector<std::int32_t>& status, Kind kind, std::string name,
                        TableRangePolicy policy)
     : kind_(kind), name_(std::move(name)), policy_(policy) {
+    if (policy_.partial_stencil && kind_ != Kind::power)
+        throw Error("table field " + name_ + ": the partial stencil applies to positive (power) fields only");
     if (values.size() != t.size() || status.size() != t.size())
         throw Error("table field " + name_ + ": size does not match the axes");
     for (double m : t.M())
@@ -187,6 +225,7 @@ TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok
     const double Lc = range("L", L, L_.front(), L_.back(), policy_.clamp_L);
     const double lnk =
         std::log(range("kappa", kappa, std::exp(lnk_.front()), std::exp(lnk_.back()), policy_.clamp_kappa));
+    if (policy_.partial_stencil) return evaluate_partial(M, Lc, lnk, ok_out);
     const HermiteWeights wL = hermite_weights(L_, Lc);
     const HermiteWeights wk = hermite_weights(lnk_, lnk);
     const double lnM = std::log(M);
@@ -251,6 +290,42 @@ TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok
         out.value = acc;
         out.dlnM = dacc;
     }
+    if (ok_out) *ok_out = true;
+    return out;
+}
+
+TableSample TableField::evaluate_partial(double M, double Lc, double lnk, bool* ok_out) const {
+    const double lnM = std::log(M);
+    std::size_t bad_k = 0, bad_L = 0; // the last line found unusable
+    auto on_line = [&](std::size_t ik, std::size_t iL, SpaceValue& v) {
+        bool ok = true;
+        const TableSample s = line_value(lines_[ik * L_.size() + iL], lnM, ik, iL, ok);
+        if (!ok) {
+            bad_k = ik;
+            bad_L = iL;
+            return false;
+        }
+        v = {std::log(s.value), s.dlnM / s.value, s.flags};
+        return true;
+    };
+    auto at_kappa = [&](std::size_t ik, SpaceValue& v) {
+        return along_axis(
+            L_, Lc, [&](std::size_t iL, SpaceValue& u) { return on_line(ik, iL, u); }, v);
+    };
+    SpaceValue r;
+    if (!along_axis(lnk_, lnk, at_kappa, r)) {
+        if (ok_out) {
+            *ok_out = false;
+            return {};
+        }
+        throw Error("table " + name_ + ": no valid data near M = " + format_value(M) + " on the line L = " +
+                    format_value(L_[bad_L]) + ", kappa = " + format_value(std::exp(lnk_[bad_k])) +
+                    " (a case there did not converge or was not computed, or the M tail cannot be fitted)");
+    }
+    TableSample out;
+    out.value = std::exp(r.y);
+    out.dlnM = r.dy * out.value;
+    out.flags = r.flags;
     if (ok_out) *ok_out = true;
     return out;
 }

@@ -9,7 +9,9 @@
 /// single failed case between two valid ones in M is bridged by the PCHIP through the valid cases
 /// (flagged contact_flag_table_gap); two or more consecutive failed cases inside a line are an error. Outside
 /// the L or kappa range: an error, unless clamping is requested. Cases that did not converge are never used:
-/// a query that needs one throws, naming the case.
+/// a query that needs one throws, naming the case. With TableRangePolicy::partial_stencil (damping, whose
+/// jobs cover only part of the axes), only the two lines bracketing the query in L and in kappa must be
+/// usable; a missing outer neighbour makes the slope at that node one-sided (as at an axis end).
 
 #include "common/ehl_table.hpp"
 
@@ -23,6 +25,8 @@ namespace common {
 struct TableRangePolicy {
     bool clamp_L = false;     ///< clamp L to the table range instead of throwing
     bool clamp_kappa = false; ///< clamp kappa to the table range instead of throwing
+    /// only the bracketing lines in L and kappa are required (outer neighbours optional); Kind::power only
+    bool partial_stencil = false;
 };
 
 /// An interpolated value and how it was obtained.
@@ -63,6 +67,7 @@ private:
     };
     TableSample line_value(const Line& line, double lnM, std::size_t ik, std::size_t iL, bool& ok) const;
     TableSample evaluate_impl(double M, double L, double kappa, bool* ok) const;
+    TableSample evaluate_partial(double M, double Lc, double lnk, bool* ok) const;
 
     Kind kind_ = Kind::approach;
     std::string name_;

@@ -285,6 +285,63 @@ TEST(TableField, RangeErrorsAndFailedCases) {
                 1e-12); // eq 6 is a power law: exact tail
 }
 
+TEST(TableField, PartialStencilNeedsOnlyTheBracketingLines) {
+    // Damping-like field ln C = a + b L + c L^2 + s ln M - ln kappa + 0.3 (ln kappa)^2, valid only at
+    // kappa = 0.15, 0.22 (axis 0.05 .. 1) and L >= 5 (axis 0 .. 25).
+    EhlTable t(logspace(20, 600, 13), {0, 1, 2.5, 5, 7.5, 10, 15, 20, 25},
+               {0.05, 0.11, 0.15, 0.22, 0.4, 1.0});
+    auto lnC = [](double M, double L, double k) {
+        return -0.5 - 0.05 * L + 0.002 * L * L - 0.85 * std::log(M) - std::log(k) +
+               0.3 * std::pow(std::log(k), 2);
+    };
+    std::vector<double> C(t.size());
+    std::vector<std::int32_t> full(t.size(), 0), part(t.size(), 3);
+    for (std::size_t ik = 0; ik < t.kappa().size(); ++ik)
+        for (std::size_t iL = 0; iL < t.L().size(); ++iL)
+            for (std::size_t iM = 0; iM < t.M().size(); ++iM) {
+                const std::size_t i = t.index(ik, iL, iM);
+                C[i] = std::exp(lnC(t.M()[iM], t.L()[iL], t.kappa()[ik]));
+                const double k = t.kappa()[ik];
+                if ((k == 0.15 || k == 0.22) && t.L()[iL] >= 5.0) part[i] = 0;
+            }
+    TableRangePolicy partial;
+    partial.partial_stencil = true;
+    const TableField strict(t, C, full, TableField::Kind::power, "C");
+    const TableField all(t, C, full, TableField::Kind::power, "C", partial);
+    const TableField some(t, C, part, TableField::Kind::power, "C", partial);
+    // Where every line is valid the partial stencil is the full one.
+    for (double L : {0.3, 4.0, 6.2, 12.0, 17.0, 24.0})
+        for (double k : {0.06, 0.12, 0.18, 0.3, 0.7}) {
+            const TableSample a = strict.evaluate(77.0, L, k), b = all.evaluate(77.0, L, k);
+            EXPECT_NEAR(b.value, a.value, 1e-13 * a.value);
+            EXPECT_NEAR(b.dlnM, a.dlnM, 1e-12 * std::fabs(a.dlnM));
+        }
+    // Bracketed by valid lines: covered, with the interpolation error of the stencil actually available.
+    for (double L : {5.0, 6.2, 12.0, 17.0, 24.0}) {
+        const double M = 150.0, k = 0.18;
+        ASSERT_TRUE(some.covers(M, L, k)) << L;
+        const TableSample s = some.evaluate(M, L, k);
+        // two kappa lines: linear in ln kappa, whose error for the quadratic is c (x - x0)(x1 - x);
+        // L: three or more lines, quadratics exact even with L = 2.5 missing (one-sided slope at L = 5)
+        const double lin_err = 0.3 * std::log(k / 0.15) * std::log(0.22 / k);
+        EXPECT_NEAR(std::log(s.value), lnC(M, L, k) + lin_err, 1e-9) << L;
+        EXPECT_NEAR(s.dlnM / s.value, -0.85, 1e-9);
+        EXPECT_NEAR(some.evaluate(M, L, 0.15).value, std::exp(lnC(M, L, 0.15)), 1e-12);
+    }
+    // A bracketing line missing: not covered, and the error names it.
+    EXPECT_FALSE(some.covers(150.0, 4.0, 0.18));  // L = 2.5 missing
+    EXPECT_FALSE(some.covers(150.0, 12.0, 0.12)); // kappa = 0.11 missing
+    try {
+        some.evaluate(150.0, 12.0, 0.12);
+        ADD_FAILURE() << "no throw";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("kappa = 0.11"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(TableField(t, C, part, TableField::Kind::power, "C")
+                     .covers(150.0, 12.0, 0.18)); // strict needs 0.11, 0.4
+    EXPECT_THROW(TableField(t, C, full, TableField::Kind::approach, "d", partial), Error);
+}
+
 TEST(TableContactLaw, AgreesWithTheFitItWasMadeFrom) {
     // kappa = 1 is a table node, so only the M and L interpolation differs from eq 6.
     const double ep = 2.2637e11;
