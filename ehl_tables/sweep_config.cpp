@@ -66,6 +66,9 @@ const common::ConfigSchema& sweep_schema() {
         s.real("damping.M_min", dd.M_min, "", "smallest M of the damping jobs", 0.0, 1e9);
         s.real("damping.M_max", dd.M_max, "", "largest M of the damping jobs", 0.0, 1e9, true);
         s.real("damping.L_max", dd.L_max, "", "largest L of the damping jobs", 0.0, 100.0);
+        s.real_list("damping.L_min", std::vector<double>{0.0}, "",
+                    "smallest L of the damping jobs: one value for every damping.kappa, or one per kappa",
+                    0.0, 100.0);
         s.integer("damping.grid", 0, "grid of the base transient run (0 = solver.grid)", 0, 4097);
         s.integer("damping.coarse_grid", 0, "grid of the spatial error estimate (0 = (grid + 1)/2)", 0, 4097);
         s.real("damping.dt", 0.0, "", "time step dT (0 = mesh size dX of the base grid)", 0.0, 10.0);
@@ -149,6 +152,7 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
     d.M_min = cfg.real("damping.M_min");
     d.M_max = cfg.real("damping.M_max");
     d.L_max = cfg.real("damping.L_max");
+    d.L_min = cfg.real_list("damping.L_min");
     d.grid = static_cast<int>(cfg.integer("damping.grid"));
     d.coarse_grid = static_cast<int>(cfg.integer("damping.coarse_grid"));
     d.dt = cfg.real("damping.dt");
@@ -168,6 +172,10 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
                      "must be 0 or 2^k + 1 below the damping grid " + std::to_string(g));
         if (!(d.M_max >= d.M_min)) cfg.fail("damping.M_max", "must not be below damping.M_min");
         check_increasing(cfg, "damping.kappa", d.kappa);
+        if (d.L_min.size() != 1 && d.L_min.size() != d.kappa.size())
+            cfg.fail("damping.L_min", "must hold one value or one per damping.kappa (" +
+                                          std::to_string(d.kappa.size()) + "), not " +
+                                          std::to_string(d.L_min.size()));
         std::vector<std::size_t> ks;
         for (double k : d.kappa) {
             std::size_t ik = s.kappa.size();
@@ -177,11 +185,13 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
                 cfg.fail("damping.kappa", "value " + common::format_value(k) + " is not on axes.kappa");
             ks.push_back(ik);
         }
-        for (std::size_t ik : ks)
+        for (std::size_t j = 0; j < ks.size(); ++j) {
+            const double L_lo = d.L_min.size() == 1 ? d.L_min[0] : d.L_min[j];
             for (std::size_t iL = 0; iL < s.L.size(); ++iL)
                 for (std::size_t iM = 0; iM < s.M.size(); ++iM)
-                    if (s.L[iL] <= d.L_max && s.M[iM] >= d.M_min && s.M[iM] <= d.M_max)
-                        s.damping_cases.push_back((ik * s.L.size() + iL) * s.M.size() + iM);
+                    if (s.L[iL] >= L_lo && s.L[iL] <= d.L_max && s.M[iM] >= d.M_min && s.M[iM] <= d.M_max)
+                        s.damping_cases.push_back((ks[j] * s.L.size() + iL) * s.M.size() + iM);
+        }
         if (s.damping_cases.empty())
             cfg.fail("damping.enabled", "no (kappa, L, M) case lies in the damping ranges");
     }

@@ -12,7 +12,8 @@
 namespace ehl {
 
 /// Optional damping section of a sweep (`[damping]`, issue 6): transient runs at Omega for the kappa values
-/// listed, over the axes' (L, M) within [M_min, M_max] x [0, L_max], each with the numerical-error estimate.
+/// listed, over the axes' (L, M) within [M_min, M_max] x [L_min (per kappa), L_max], each with the
+/// numerical-error estimate.
 struct DampingSweep {
     bool enabled = false;             ///< compute /damping/* (default false)
     double omega = 5.130199320647456; ///< Omega of the transient runs (table attribute) [-]
@@ -20,6 +21,7 @@ struct DampingSweep {
     double M_min = 0.0;               ///< smallest M with damping [-]
     double M_max = 1e9;               ///< largest M with damping [-]
     double L_max = 100.0;             ///< largest L with damping [-]
+    std::vector<double> L_min{0.0};   ///< smallest L with damping, one for all kappa or one per kappa [-]
     int grid = 0;                     ///< grid of the base run (0 = solver.grid) [-]
     int coarse_grid = 0;              ///< grid of the spatial error estimate (0 = (grid + 1)/2) [-]
     double dt = 0.0;                  ///< time step (0 = dX of the base grid) [-]

@@ -255,7 +255,7 @@ std::map<std::string, std::string> damping_section_keys(const std::string& effec
 } // namespace
 
 std::string damping_run_settings_difference(const std::string& a_toml, const std::string& b_toml) {
-    const std::set<std::string> selection = {"enabled", "kappa", "M_min", "M_max", "L_max"};
+    const std::set<std::string> selection = {"enabled", "kappa", "M_min", "M_max", "L_min", "L_max"};
     const auto a = damping_section_keys(a_toml), b = damping_section_keys(b_toml);
     std::set<std::string> names;
     for (const auto& kv : a)

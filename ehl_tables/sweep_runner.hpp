@@ -65,7 +65,8 @@ std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, con
 
 /// Names of the [damping] keys whose values differ between two effective sweep config texts, i.e. the
 /// settings that change the result of a damping job (comma-separated, empty when a job of one equals the
-/// same job of the other). The job selection keys (enabled, kappa, M_min, M_max, L_max) are not compared.
+/// same job of the other). The job selection keys (enabled, kappa, M_min, M_max, L_min, L_max) are not
+/// compared.
 std::string damping_run_settings_difference(const std::string& a_effective_toml,
                                             const std::string& b_effective_toml);
 

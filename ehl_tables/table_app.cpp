@@ -51,10 +51,11 @@ TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
                      "[damping]) and compute only the damping jobs; may equal --out")
         ->check(CLI::ExistingFile);
     s.sweep_cmd
-        ->add_option("--damping-from", s.sweep.damping_from,
-                     "reuse the damping jobs this finished table holds (same axes, solver and [damping] run "
-                     "settings; kappa, M_min, M_max, L_max may grow) and compute only the new ones; with "
-                     "--stiffness-from, a run that adds damping values; may equal --out")
+        ->add_option(
+            "--damping-from", s.sweep.damping_from,
+            "reuse the damping jobs this finished table holds (same axes, solver and [damping] run "
+            "settings; kappa, M_min, M_max, L_min, L_max may change) and compute only the new ones; with "
+            "--stiffness-from, a run that adds damping values; may equal --out")
         ->check(CLI::ExistingFile);
     s.sweep_cmd
         ->add_option("--set", s.sweep.overrides, "override a config key: --set solver.grid=65 (repeatable)")

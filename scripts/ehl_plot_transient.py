@@ -122,7 +122,8 @@ def fig8(path, out):
         rows = table_rows(path)
     else:
         rows = [json.loads(line) for line in open(path) if line.strip()]
-    rows = [r for r in rows if "C" in r and r.get("converged")]
+    # Figure 8's range (eq 11 is fitted for L <= 10); a table may hold larger L too
+    rows = [r for r in rows if "C" in r and r.get("converged") and r["L"] <= 10.0]
     fig, ax = plt.subplots(figsize=(7.5, 5))
     Ls = sorted({r["L"] for r in rows})
     marks = {0.0: "+", 1.0: "*", 2.5: "D", 5.0: "^", 7.5: "v", 10.0: "s", 25.0: "x"}

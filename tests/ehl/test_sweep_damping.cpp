@@ -82,6 +82,25 @@ TEST(SweepDamping, JobsAndErrors) {
     EXPECT_NE(error_of(on + "omgea = 2.0\n").find("unknown key 'damping.omgea'"), std::string::npos);
 }
 
+TEST(SweepDamping, LMinPerKappaSelectsOnlyThoseJobs) {
+    const std::string on = axes + "[damping]\nenabled = true\nkappa = [0.5, 1.0]\n";
+    const SweepConfig all = parse_sweep_config(on, "s");
+    EXPECT_EQ(all.damping_cases.size(), 12u); // 2 kappa x 2 L x 3 M
+    // kappa = 0.5 only at L = 10 (its L = 2.5 line skipped), kappa = 1 on both L
+    const SweepConfig some = parse_sweep_config(on + "L_min = [5.0, 0.0]\n", "s");
+    ASSERT_EQ(some.damping_cases.size(), 9u);
+    for (std::size_t ti : some.damping_cases) {
+        const std::size_t ik = ti / 6, iL = (ti % 6) / 3;
+        EXPECT_TRUE(ik == 1 || iL == 1) << ti;
+    }
+    EXPECT_EQ(parse_sweep_config(on + "L_min = [5.0]\n", "s").damping_cases.size(), 6u); // one for all
+    EXPECT_NE(error_of(on + "L_min = [0.0, 1.0, 2.0]\n").find("damping.L_min"), std::string::npos);
+    EXPECT_NE(error_of(on + "L_min = [-1.0]\n").find("damping.L_min"), std::string::npos);
+    EXPECT_NE(error_of(on + "L_min = [20.0]\n").find("damping.enabled"), std::string::npos); // no job left
+    // the selection is not a run setting: tables made with other L_min share their damping jobs
+    EXPECT_EQ(damping_run_settings_difference(all.effective_toml, some.effective_toml), "");
+}
+
 TEST(SweepDamping, JournalRecordsRoundTripAndAssemble) {
     const SweepConfig c = parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [1.0]\n", "s");
     const auto jobs = enumerate_cases(c);
