@@ -13,8 +13,8 @@
 # Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs, 15 with the 257^2
 # refined error estimate) 3336 s, 2 ranks; --add-damping of kappa = 0.22 and then 0.15 (78 jobs each, the
 # jobs already in the table reused) 2731 s and 3379 s; (2026-12-14) L = 15, 20 for those three (78 jobs)
-# 1530 s, kappa = 0.11, 0.075 at L 5-20 (damping.L_min, 130 jobs) 1929 s. A full regeneration with the current
-# config (442 damping jobs) therefore takes about 4290 s + 3.6 h on 2 ranks.
+# 1530 s, kappa = 0.11, 0.075 at L 5-20 (damping.L_min, 130 jobs) 1929 s, kappa = 0.4, 0.05 at L 5-20 (130
+# jobs) 2194 s. A full regeneration with the current config (572 damping jobs) takes about 4290 s + 4.2 h.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ranks="$(nproc)"
