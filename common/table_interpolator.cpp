@@ -5,6 +5,7 @@
 #include "common/interpolation.hpp"
 
 #include <cmath>
+#include <span>
 
 namespace common {
 
@@ -33,10 +34,10 @@ bool along_axis(const std::vector<double>& x, double t, At&& at, SpaceValue& out
     const bool lower = j >= 1 && at(j - 1, v[0]);
     const bool upper = j + 2 < n && at(j + 2, v[3]);
     const std::size_t k0 = lower ? 0 : 1, k1 = upper ? 3 : 2;
-    std::vector<double> sub;
+    double sub[4];
     for (std::size_t k = k0; k <= k1; ++k)
-        sub.push_back(x[j + k - 1]);
-    const HermiteWeights w = hermite_weights(sub, t);
+        sub[k - k0] = x[j + k - 1];
+    const HermiteWeights w = hermite_weights(std::span<const double>(sub, k1 - k0 + 1), t);
     out = {};
     for (int m = 0; m < w.count; ++m) {
         const SpaceValue& vm = v[k0 + static_cast<std::size_t>(w.first + m)];
