@@ -93,8 +93,9 @@ int run_contact(const CommonOptions& o) {
     common::write_text_atomic(out / "contact_speed.csv",
                               sp.csv(header +
                                      "\nper speed: EHL quantities at the dry-equilibrium ball load and "
-                                     "contact angle; alpha_ehl, Q_ehl: rigid-ring equilibrium with EHL "
-                                     "contacts"));
+                                     "contact angle; C_eq11: eq 11; C, c: the damping of the configured "
+                                     "law (eq 9; fit_flags bit 16: eq 11 fallback, no table value); "
+                                     "alpha_ehl, Q_ehl: rigid-ring equilibrium with EHL contacts"));
     write_effective_config(out, cfg, "contact");
 
     if (o.json) {
