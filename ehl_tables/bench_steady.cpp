@@ -126,10 +126,10 @@ int main(int argc, char** argv) {
     const auto s = ehl::solve_steady(p, startp);
     std::printf(
         "M %g L %g kappa %g grid %d: status %s delta %.6f hc %.6f hmin %.6f pmax %.4f res %.3e ferr %.3e "
-        "dd %.3e cycles %d wu %.1f wall %.3f s coarse %d cont %d\n%s\n",
+        "dd %.3e cycles %d wu %.1f wall %.3f s coarse %d cont %d strategy %d\n%s\n",
         p.M, p.L, p.kappa, p.grid, ehl::to_string(s.status), s.delta_inf, s.hc, s.hmin, s.pmax, s.residual,
         s.force_error, s.delta_change, s.cycles, s.work_units, s.wall_s, s.coarse_grid, s.continuation_steps,
-        s.reason.c_str());
+        s.strategy, s.reason.c_str());
     if (const char* fn = std::getenv("EHL_DUMP")) {
         FILE* fp = std::fopen(fn, "w");
         for (int j = 0; j < s.P.rows(); ++j)

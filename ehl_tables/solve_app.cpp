@@ -92,6 +92,7 @@ nlohmann::json summary_json(const SolveInputs& in, const SteadySolution& s) {
     j["cycles"] = s.cycles;
     j["work_units"] = s.work_units;
     j["continuation_steps"] = s.continuation_steps;
+    j["strategy"] = s.strategy;
     j["wall_s"] = s.wall_s;
     return j;
 }

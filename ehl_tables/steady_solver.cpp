@@ -358,7 +358,10 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
     // early when it stagnates. Strategy 2: the same with stronger Gauss-Seidel under-relaxation (low-L,
     // small-kappa cases). Strategy 3: the robust cycle (coarsest max_coarse_grid, W-cycle, more Jacobi
     // distributive nodes, more coarse-grid work). Each continues from the previous iterate when that is
-    // sane (finite, positive film). Strategy 4: continuation from lighter loads with the robust cycle.
+    // sane (finite, positive film). Strategies 4 and 5: the fast and the robust cycle with heavily damped
+    // relaxation (Gauss-Seidel 0.3, Jacobi distributive 0.2), each from a fresh start: the steep Barus
+    // spikes at large L and the high-load narrow contacts, where the others oscillate. Strategy 6:
+    // continuation from lighter loads with the strategy-5 cycle.
     SteadyProblem fast = problem;
     fast.max_coarse_grid = std::min(problem.fast_max_coarse_grid, problem.max_coarse_grid);
     SteadyProblem damped = fast;
@@ -368,15 +371,24 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
     robust.coarse_iterations = std::max(problem.coarse_iterations, 60);
     robust.gamma = 2;
     robust.relax.xi_threshold = problem.relax.xi_threshold / 3.0; // more Jacobi distributive nodes
-    const SteadyProblem* variants[3] = {&fast, &damped, &robust};
-    const int nvar = problem.robust_fallback ? 3 : 1;
+    auto heavily_damped = [&](SteadyProblem q) {
+        q.relax.omega_gs = std::min(problem.relax.omega_gs, 0.3);
+        q.relax.omega_jd = std::min(problem.relax.omega_jd, 0.2);
+        return q;
+    };
+    const SteadyProblem heavy_fast = heavily_damped(fast);
+    const SteadyProblem heavy = heavily_damped(robust);
+    const SteadyProblem* variants[5] = {&fast, &damped, &robust, &heavy_fast, &heavy};
+    const int nvar = problem.robust_fallback ? 5 : 1;
     SteadySolution sol2;
     double work = 0.0;
     int cycles = 0;
     const SteadySolution* from = start;
     SteadySolution last;
     for (int v = 0; v < nvar; ++v) {
-        SteadySolution r = solve_direct(*variants[v], from);
+        // the heavily damped attempts start afresh: the stagnated iterates of the others carry spurious
+        // pressure lobes (Barus, large L) that small steps would have to undo
+        SteadySolution r = solve_direct(*variants[v], v >= 3 ? start : from);
         work += r.work_units;
         cycles += r.cycles;
         r.work_units = work;
@@ -400,7 +412,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
         ladder.push_back(m);
     if (ladder.empty()) return sol2;
     std::reverse(ladder.begin(), ladder.end());
-    SteadyProblem sub = robust;
+    SteadyProblem sub = heavy;
     SteadySolution prev;
     bool have = false;
     int steps = 0;
@@ -420,9 +432,9 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
         return sol2;
     }
     const double m_from = prev.M;
-    SteadySolution fin = solve_direct(robust, &prev);
+    SteadySolution fin = solve_direct(heavy, &prev);
     fin.continuation_steps = steps;
-    fin.strategy = 4;
+    fin.strategy = 6;
     fin.work_units += work;
     fin.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
     if (!fin.converged) fin.reason += " (after continuation from M = " + common::format_value(m_from) + ")";

@@ -101,9 +101,10 @@ struct SteadySolution {
     int cycles = 0;             ///< cycles on the finest grid (after FMG), summed over strategy attempts [-]
     double work_units = 0.0;    ///< relaxation work in finest-grid sweep equivalents, all attempts [-]
     int continuation_steps = 0; ///< lighter-load solves used before this one [-]
-    int strategy = 1;    ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 continuation in M [-]
-    double M = 0.0;      ///< load parameter of this solution [-]
-    double wall_s = 0.0; ///< wall time [s]
+    int strategy = 1;           ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 and 5: 1 and 3
+                                ///< heavily damped, 6 continuation in M [-]
+    double M = 0.0;             ///< load parameter of this solution [-]
+    double wall_s = 0.0;        ///< wall time [s]
 };
 
 /// H at X = Y = 0 of a film on grid g (centre row Y = 0; cubic Lagrange interpolation in X) [-].

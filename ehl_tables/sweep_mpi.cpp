@@ -2,9 +2,11 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/table_schema.hpp"
 #include "ehl_tables/sweep_journal.hpp"
 #include "ehl_tables/sweep_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -288,14 +290,39 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
                 throw common::Error(
                     std::string(o.stiffness_from.empty() ? "--damping-from" : "--stiffness-from") +
                     " is for a new sweep; --resume continues from the journal");
+            if (!o.retry_failed.empty() && o.stiffness_from.empty() && o.damping_from.empty())
+                throw common::Error(
+                    "--retry-failed " + o.retry_failed +
+                    ": needs --stiffness-from or --damping-from (the table whose failed cases "
+                    "are recomputed)");
+            const bool retry_stiffness = o.retry_failed == "stiffness" || o.retry_failed == "all";
+            const bool retry_damping = o.retry_failed == "damping" || o.retry_failed == "all";
+            // a failed case (not converged and not flagged: flagged values are computed, their quality
+            // flag would not change) is left out of the seed, so the sweep computes it again
+            auto failed = [](const CaseRecord& r) {
+                return r.status != static_cast<std::int32_t>(common::table::CaseStatus::converged) &&
+                       r.status != static_cast<std::int32_t>(common::table::CaseStatus::flagged);
+            };
+            std::size_t retried = 0;
             if (!o.stiffness_from.empty()) {
                 seed = stiffness_records_from_table(cfg, common::EhlTable::read(o.stiffness_from),
                                                     o.stiffness_from);
+                if (retry_stiffness) {
+                    const std::size_t n = seed.size();
+                    seed.erase(std::remove_if(seed.begin(), seed.end(), failed), seed.end());
+                    retried += n - seed.size();
+                }
                 seeded_stiffness = seed.size();
             }
             if (!o.damping_from.empty()) {
                 DampingReuse reuse =
                     damping_records_from_table(cfg, common::EhlTable::read(o.damping_from), o.damping_from);
+                if (retry_damping) {
+                    const std::size_t n = reuse.records.size();
+                    reuse.records.erase(std::remove_if(reuse.records.begin(), reuse.records.end(), failed),
+                                        reuse.records.end());
+                    retried += n - reuse.records.size();
+                }
                 if (!reuse.not_reused.empty())
                     std::fprintf(stderr, "sweep: no damping jobs taken from %s: %s\n", o.damping_from.c_str(),
                                  reuse.not_reused.c_str());
@@ -315,6 +342,9 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
             if (!o.stiffness_from.empty())
                 std::fprintf(stderr, "sweep: %zu stiffness cases taken from %s\n", seeded_stiffness,
                              o.stiffness_from.c_str());
+            if (!o.retry_failed.empty())
+                std::fprintf(stderr, "sweep: %zu failed cases (%s) not taken: recomputed\n", retried,
+                             o.retry_failed.c_str());
             std::set<std::size_t> done;
             for (const CaseRecord& r : j.read_all())
                 done.insert(r.spec.index);

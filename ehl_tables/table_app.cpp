@@ -58,6 +58,11 @@ TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
             "--stiffness-from, a run that adds damping values; may equal --out")
         ->check(CLI::ExistingFile);
     s.sweep_cmd
+        ->add_option("--retry-failed", s.sweep.retry_failed,
+                     "with --stiffness-from / --damping-from: do not reuse the failed cases of this kind "
+                     "(stiffness | damping | all) but compute them again, e.g. after a solver improvement")
+        ->check(CLI::IsMember({"stiffness", "damping", "all"}));
+    s.sweep_cmd
         ->add_option("--set", s.sweep.overrides, "override a config key: --set solver.grid=65 (repeatable)")
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

@@ -4,7 +4,8 @@
 # stiffness and damping results (C, status, numerical_error, fit_rms). A stiffness-only config must keep the
 # journal fingerprint of earlier versions (the [damping] section is left out of it when disabled); damping
 # added to a finished stiffness table with --stiffness-from gives the same table; --damping-from reuses the
-# damping jobs of a finished table and computes only those of an added kappa.
+# damping jobs of a finished table and computes only those of an added kappa; --retry-failed recomputes the
+# failed cases of the source table.
 # usage: sweep_damping_test.sh <ehl_tables> <workdir>
 set -euo pipefail
 exe="$1"
@@ -105,4 +106,35 @@ rc=$?
 set -e
 test $rc -ne 0 && grep -q "stiffness-from" "$work/bad.log" && test ! -e "$work/bad.h5" ||
     { echo "a mismatched --stiffness-from table was not refused cleanly"; cat "$work/bad.log"; exit 1; }
+echo "== --retry-failed stiffness recomputes the failed cases of the source table and reuses the others"
+cat > "$work/fail.toml" <<'TOML'
+[axes]
+M = [20.0, 5000.0]
+L = [0.0]
+kappa = [1.0]
+[solver]
+grid = 33
+TOML
+"$exe" sweep "$work/fail.toml" --out "$work/fail.h5"
+"$exe" sweep "$work/fail.toml" --out "$work/retried.h5" --stiffness-from "$work/fail.h5" --retry-failed stiffness 2>&1 | tee "$work/retried.log"
+grep -q "1 stiffness cases taken from" "$work/retried.log" && grep -q "1 failed cases (stiffness) not taken" "$work/retried.log" &&
+    grep -q "1 already journaled, 1 to run" "$work/retried.log" ||
+    { echo "the failed case (M = 5000 on 33^2) was not left out of the reused cases"; exit 1; }
+/usr/bin/python3 - "$work/fail.h5" "$work/retried.h5" <<'PY'
+import sys, h5py, numpy as np
+a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
+s = a["/stiffness/status"][()].ravel()
+if not (s[0] == 0 and s[1] != 0):
+    sys.exit(f"expected M = 20 converged and M = 5000 failed on 33^2: status {s}")
+for d in ["/stiffness/delta_inf", "/stiffness/status", "/stiffness/hc", "/stiffness/failures"]:
+    if not np.array_equal(a[d][()], b[d][()]):
+        sys.exit(f"differs after the retry: {d}: {a[d][()]} vs {b[d][()]}")
+print("retried (deterministic) table equals the original: status", b["/stiffness/status"][()].ravel())
+PY
+set +e
+"$exe" sweep "$work/stiff.toml" --out "$work/bad2.h5" --retry-failed stiffness 2> "$work/bad2.log"
+rc=$?
+set -e
+test $rc -ne 0 && grep -q "retry-failed" "$work/bad2.log" && test ! -e "$work/bad2.h5" ||
+    { echo "--retry-failed without a source table was not refused"; cat "$work/bad2.log"; exit 1; }
 echo "sweep_damping_test: passed"

@@ -1,17 +1,15 @@
 // Steady EHL solver (issue 3) at coarse grids: dry limit, grid convergence, published references,
 // status reporting. The 257^2 validation runs are in scripts/ehl_validate.sh.
-#include "ehl_tables/steady_solver.hpp"
-
 #include "common/ehl_fits.hpp"
 #include "common/elliptic.hpp"
 #include "common/error.hpp"
 #include "common/film_formulas.hpp"
 #include "common/moes.hpp"
-
-#include <gtest/gtest.h>
+#include "ehl_tables/steady_solver.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <gtest/gtest.h>
 
 using namespace ehl;
 
@@ -51,7 +49,8 @@ TEST(EhlSteady, DryLimitIsoviscousHighLoad) {
             const double r2 = s.X[i] * s.X[i] + s.Y[j] * s.Y[j];
             if (r2 < 0.5) dev = std::max(dev, std::fabs(s.P(j, i) - std::sqrt(1.0 - r2)));
         }
-    std::printf("dry limit M = 500, L = 0: Delta %.5f, max |P - P_hertz| (r < 0.71) %.4f\n", s.delta_inf, dev);
+    std::printf("dry limit M = 500, L = 0: Delta %.5f, max |P - P_hertz| (r < 0.71) %.4f\n", s.delta_inf,
+                dev);
     EXPECT_LT(dev, 0.02);
     EXPECT_NEAR((3.0 / (2.0 * M_PI)) * s.P.sum() * (s.X[1] - s.X[0]) * (s.Y[1] - s.Y[0]), 1.0, 1e-5);
     // heavier load: closer to Hertz
@@ -175,4 +174,19 @@ TEST(EhlSteady, LightLoadThickFilmConverges) {
         expect_finite(*s);
     }
     EXPECT_NEAR(a.hc_moes / b.hc_moes, 4.0, 0.2);
+}
+
+// Barus at large L: a tall, narrow pressure spike (pmax ~ 1.9 at 129^2) on which the default relaxation
+// factors oscillate (residual stalls near 1e-2); the heavily damped attempts must reach the tolerances, and
+// the film must match Nijenbanning within the 5 % of the validation.
+TEST(EhlSteady, SteepBarusSpikeConverges) {
+    const double M = 50.0, L = 20.0;
+    const SteadySolution s = solve_steady(barus(M, L, 1.0, 129));
+    ASSERT_EQ(s.status, SolveStatus::converged) << s.reason;
+    std::printf("Barus M = 50, L = 20, 129^2: strategy %d, pmax %.3f, hc_moes %.4f\n", s.strategy, s.pmax,
+                s.hc_moes);
+    expect_finite(s);
+    EXPECT_GT(s.pmax, 1.5);
+    EXPECT_LT(s.residual, 5e-5);
+    EXPECT_NEAR(s.hc_moes / common::nijenbanning_central_film(M, L, 1.0), 1.0, 0.05);
 }
