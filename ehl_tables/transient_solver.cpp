@@ -267,15 +267,19 @@ TransientResult run_transient(const TransientProblem& pb) {
                         pb.trace, t.delta_coef + 1.5);
         out.total_cycles += std::abs(c);
         // a step that does not converge is repeated from the same guess with damped Gauss-Seidel (0.6, then
-        // 0.4: the steady solver's values), which is then kept for the rest of the run
-        for (double w : {0.6, 0.4}) {
+        // 0.4, then 0.3 with Jacobi distributive 0.2: the steady solver's values), which is then kept for
+        // the rest of the run
+        for (double w : {0.6, 0.4, 0.3}) {
             if (c >= 0 || !(w < fs.pb.relax.omega_gs)) continue;
             fs.pb.relax.omega_gs = w;
+            if (w < 0.4) fs.pb.relax.omega_jd = std::min(fs.pb.relax.omega_jd, 0.2);
             ++out.relax_fallbacks;
             t.delta = dguess;
             t.P = n >= 2 ? pguess : p1;
             fs.refresh(t);
-            if (pb.trace) std::fprintf(stderr, "step %d repeated with omega_gs = %g\n", n, w);
+            if (pb.trace)
+                std::fprintf(stderr, "step %d repeated with omega_gs = %g, omega_jd = %g\n", n, w,
+                             fs.pb.relax.omega_jd);
             c = iterate(fs, true, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
                         pb.trace, t.delta_coef + 1.5);
             out.total_cycles += std::abs(c);

@@ -169,6 +169,26 @@ TEST(EhlTransient, SecondOrderInTime) {
     EXPECT_LT(pF, 2.5);
 }
 
+TEST(EhlTransient, StiffFirstStepConvergesWithHeavilyDampedRepeat) {
+    // isoviscous narrow contact at a light load (a damping-table job of kappa = 0.15): on 129^2 at dT/2 the
+    // first step after the release does not converge with Gauss-Seidel 0.8, 0.6 or 0.4 (residual stays
+    // ~0.3); the third repeat (0.3 with Jacobi distributive 0.2) must converge it and the steps after it
+    TransientProblem p;
+    p.steady.M = 45.65825774016276;
+    p.steady.L = 0.0;
+    p.steady.kappa = 0.15;
+    p.steady.grid = 129;
+    p.omega = 5.130199320647456;
+    p.dt = 0.025409450214721938;
+    p.t_end = 0.06;
+    const TransientResult r = run_transient(p);
+    std::printf("kappa = 0.15, M = 45.7, L = 0: %d steps, %d relaxation repeats, %d unconverged\n", r.steps,
+                r.relax_fallbacks, r.unconverged_steps);
+    EXPECT_TRUE(r.converged) << r.reason;
+    EXPECT_EQ(r.unconverged_steps, 0);
+    EXPECT_EQ(r.relax_fallbacks, 3);
+}
+
 TEST(EhlTransient, AdvectionSchemeOwnDamping) {
     // the wedge/squeeze discretisation (2nd-order upwind, BDF2) transports film modulations q(X - T); at
     // dT = dX its amplitude loss over the contact length 2 at the dry period 1 is the scheme's own damping,
