@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the shipped default EHL table configs/tables/ehl_default.h5 from configs/sweep_default.toml
 # with the sweep itself (stiffness cases and the damping section of the kappa values in [damping]).
-# usage: scripts/make_default_table.sh [ranks] [--resume | --damping-only | --add-damping | --stiffness-only]
+# usage: scripts/make_default_table.sh [ranks] [--resume | --damping-only | --add-damping | --stiffness-only |
+#                                              --retry-failed]
 #   ranks          MPI ranks (default: number of cores)
 #   --resume       continue an interrupted run from its journal
 #   --damping-only keep the stiffness cases of the existing table and compute only the damping jobs
@@ -10,6 +11,8 @@
 #                  damping jobs the config adds (more kappa, L or M; --damping-from; same damping run settings)
 #   --stiffness-only recompute the stiffness cases (e.g. after a solver change), keep the damping jobs the
 #                  existing table holds (--damping-from; the damping runs do not use the stiffness cases)
+#   --retry-failed keep every converged stiffness case and valid or flagged damping job of the existing table
+#                  and recompute only the failed ones (after a solver improvement; --retry-failed all)
 # Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs, 15 with the 257^2
 # refined error estimate) 3336 s, 2 ranks; --add-damping of kappa = 0.22 and then 0.15 (78 jobs each, the
 # jobs already in the table reused) 2731 s and 3379 s; (2026-12-14) L = 15, 20 for those three (78 jobs)
@@ -26,6 +29,7 @@ for a in "$@"; do
         --damping-only) extra+=(--stiffness-from configs/tables/ehl_default.h5) ;;
         --add-damping) extra+=(--stiffness-from configs/tables/ehl_default.h5 --damping-from configs/tables/ehl_default.h5) ;;
         --stiffness-only) extra+=(--damping-from configs/tables/ehl_default.h5) ;;
+        --retry-failed) extra+=(--stiffness-from configs/tables/ehl_default.h5 --damping-from configs/tables/ehl_default.h5 --retry-failed all) ;;
         *) echo "make_default_table: unknown argument '$a'" >&2; exit 2 ;;
     esac
 done
