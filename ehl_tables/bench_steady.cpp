@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
     if (const char* v = std::getenv("EHL_DISTALL")) p.relax.distribute_to_gs_only_jd = std::atoi(v) == 0;
     if (const char* v = std::getenv("EHL_NOHNEXT")) p.relax.update_next_line_film = std::atoi(v) == 0;
     if (const char* v = std::getenv("EHL_J1U")) p.relax.first_order_jacobian = std::atoi(v) != 0;
+    if (const char* v = std::getenv("EHL_GSCAV")) p.relax.gs_next_to_cavitation = std::atoi(v) != 0;
     if (const char* v = std::getenv("EHL_STAG")) p.stagnation_cycles = std::atoi(v);
     if (const char* v = std::getenv("EHL_CONT")) p.continuation = std::atoi(v) != 0;
     if (const char* v = std::getenv("EHL_PRE")) p.pre_sweeps = std::atoi(v);

@@ -91,6 +91,11 @@ int LineRelaxer::sweep(Level& lv, const Physics& phys, const RelaxParams& prm) {
             const double en = 0.5 * (eps[c] + eps[c + nx]), es = 0.5 * (eps[c] + eps[c - nx]);
             const double pois = ihx2 * (ee + ew) + ihy2 * (en + es);
             type[c] = pois < xi * rho[c] * k00 * ihx ? 1 : 0;
+            // next to a cavitated node the distributed pattern (-d/4 on the neighbours) would be cut by the
+            // projection P >= 0: such nodes (the thin outlet film) relax as Gauss-Seidel
+            if (type[c] && prm.gs_next_to_cavitation &&
+                (P[c - 1] <= 0.0 || P[c + 1] <= 0.0 || P[c - nx] <= 0.0 || P[c + nx] <= 0.0))
+                type[c] = 0;
         }
 
     for (int j = 1; j < ny - 1; ++j) {

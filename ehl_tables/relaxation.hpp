@@ -25,6 +25,9 @@ struct RelaxParams {
                                           ///< residual stays second order: a defect-correction smoother)
     bool update_next_line_film = true;    ///< add the local film response of a line's Gauss-Seidel changes
                                           ///< to the next line before relaxing it
+    bool gs_next_to_cavitation = true;    ///< Gauss-Seidel at nodes with a cavitated neighbour (the thin
+                                          ///< outlet film of high loads would otherwise be Jacobi
+                                          ///< distributive, and its pattern cut by the projection)
     double max_change = 0.5;        ///< safeguard: |Newton change| per node and sweep limited to this [-]
     double jd_diagonal_boost = 0.0; ///< Jacobi distributive rows: diagonal *= 1 + boost (regularises the
                                     ///< nearly singular smooth mode of the pure-wedge line system) [-]
