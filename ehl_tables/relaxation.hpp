@@ -33,6 +33,14 @@ struct RelaxParams {
                                     ///< nearly singular smooth mode of the pure-wedge line system) [-]
 };
 
+/// The relaxation of the last fallbacks (steady strategies 4-6, the transient's last step repeat):
+/// Gauss-Seidel 0.3 and Jacobi distributive 0.2, or the given factors where those are already lower.
+inline RelaxParams heavily_damped(RelaxParams r) {
+    r.omega_gs = r.omega_gs < 0.3 ? r.omega_gs : 0.3;
+    r.omega_jd = r.omega_jd < 0.2 ? r.omega_jd : 0.2;
+    return r;
+}
+
 /// Work space of the line solver (sized once for the widest line).
 class LineRelaxer {
 public:

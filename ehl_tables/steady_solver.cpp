@@ -371,13 +371,9 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
     robust.coarse_iterations = std::max(problem.coarse_iterations, 60);
     robust.gamma = 2;
     robust.relax.xi_threshold = problem.relax.xi_threshold / 3.0; // more Jacobi distributive nodes
-    auto heavily_damped = [&](SteadyProblem q) {
-        q.relax.omega_gs = std::min(problem.relax.omega_gs, 0.3);
-        q.relax.omega_jd = std::min(problem.relax.omega_jd, 0.2);
-        return q;
-    };
-    const SteadyProblem heavy_fast = heavily_damped(fast);
-    const SteadyProblem heavy = heavily_damped(robust);
+    SteadyProblem heavy_fast = fast, heavy = robust;
+    heavy_fast.relax = heavily_damped(fast.relax);
+    heavy.relax = heavily_damped(robust.relax);
     const SteadyProblem* variants[5] = {&fast, &damped, &robust, &heavy_fast, &heavy};
     const int nvar = problem.robust_fallback ? 5 : 1;
     SteadySolution sol2;

@@ -272,7 +272,7 @@ TransientResult run_transient(const TransientProblem& pb) {
         for (double w : {0.6, 0.4, 0.3}) {
             if (c >= 0 || !(w < fs.pb.relax.omega_gs)) continue;
             fs.pb.relax.omega_gs = w;
-            if (w < 0.4) fs.pb.relax.omega_jd = std::min(fs.pb.relax.omega_jd, 0.2);
+            if (w < 0.4) fs.pb.relax = heavily_damped(fs.pb.relax);
             ++out.relax_fallbacks;
             t.delta = dguess;
             t.P = n >= 2 ? pguess : p1;

@@ -98,14 +98,13 @@ struct TransientResult {
     bool converged = false; ///< steady start and every step met the tolerances
     std::string reason;     ///< why not (empty when converged)
     int unconverged_steps = 0; ///< steps that hit max_cycles_per_step (after the repeats) [-]
-    int relax_fallbacks =
-        0; ///< step repeats with damped relaxation (omega_gs 0.6, 0.4, then 0.3 with omega_jd 0.2) [-]
-    long total_cycles = 0;    ///< FAS cycles of all time steps [-]
-    double work_units = 0.0;  ///< relaxation work of the time steps [finest-grid sweeps]
-    double setup_s = 0.0;     ///< wall time of the steady start and the release [s]
-    double wall_s = 0.0;      ///< total wall time [s]
-    double cpu_s = 0.0;       ///< CPU time of the calling thread for the whole run [s]
-    double steps_cpu_s = 0.0; ///< CPU time of the time steps alone [s]
+    int relax_fallbacks = 0;   ///< step repeats with damped relaxation (0.6, 0.4, heavily_damped) [-]
+    long total_cycles = 0;     ///< FAS cycles of all time steps [-]
+    double work_units = 0.0;   ///< relaxation work of the time steps [finest-grid sweeps]
+    double setup_s = 0.0;      ///< wall time of the steady start and the release [s]
+    double wall_s = 0.0;       ///< total wall time [s]
+    double cpu_s = 0.0;        ///< CPU time of the calling thread for the whole run [s]
+    double steps_cpu_s = 0.0;  ///< CPU time of the time steps alone [s]
 };
 
 /// Runs one transient (never throws for numerical failure: converged = false with the reason; throws
