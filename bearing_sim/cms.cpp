@@ -4,7 +4,6 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -19,19 +18,21 @@ constexpr int max_chebyshev = 16;
 
 void require_int(const char* name, int value, int lo, int hi) {
     if (value < lo || value > hi)
-        throw common::Error(std::string("CMS ") + name + " = " + std::to_string(value) + " is out of range [" +
-                            std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        throw common::Error(std::string("CMS ") + name + " = " + std::to_string(value) +
+                            " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 /// T_0..T_nc at x into t; optionally the derivatives dT/dx into dt.
 void chebyshev(double x, int nc, double* t, double* dt = nullptr) {
     t[0] = 1.0;
     if (nc >= 1) t[1] = x;
-    for (int m = 2; m <= nc; ++m) t[m] = 2.0 * x * t[m - 1] - t[m - 2];
+    for (int m = 2; m <= nc; ++m)
+        t[m] = 2.0 * x * t[m - 1] - t[m - 2];
     if (dt) {
         dt[0] = 0.0;
         if (nc >= 1) dt[1] = 1.0;
-        for (int m = 2; m <= nc; ++m) dt[m] = 2.0 * t[m - 1] + 2.0 * x * dt[m - 1] - dt[m - 2];
+        for (int m = 2; m <= nc; ++m)
+            dt[m] = 2.0 * t[m - 1] + 2.0 * x * dt[m - 1] - dt[m - 2];
     }
 }
 
@@ -69,7 +70,8 @@ CmsRing::CmsRing(const RingFe& fe, const RingSection& section, const CmsOptions&
     r_half_ = 0.5 * section_.groove_depth();
     for (int node : mesh.raceway_nodes) {
         const Eigen::Vector2d& p = mesh.nodes[node];
-        if (std::abs(p.y()) > z0_ * (1.0 + 1e-12) || std::abs(p.x() - section_.raceway_radius(p.y())) > 1e-9 * z0_)
+        if (std::abs(p.y()) > z0_ * (1.0 + 1e-12) ||
+            std::abs(p.x() - section_.raceway_radius(p.y())) > 1e-9 * z0_)
             throw common::Error("CMS: raceway node at (r, z) = (" + common::format_value(p.x()) + ", " +
                                 common::format_value(p.y()) + ") m is not on the raceway of the section");
     }
@@ -87,11 +89,13 @@ CmsRing::CmsRing(const RingFe& fe, const RingSection& section, const CmsOptions&
             const Eigen::Vector2d& p = mesh.nodes[node];
             interface_row[RingFe::dof(node, Component::r)] = row;
             chebyshev(std::clamp(p.y() * inv_z0_, -1.0, 1.0), options_.n_chebyshev, t.data());
-            for (int m = 0; m < nc1; ++m) G(row, m) = t[m];
+            for (int m = 0; m < nc1; ++m)
+                G(row, m) = t[m];
             ++row;
             interface_row[RingFe::dof(node, Component::z)] = row;
             chebyshev(std::clamp((p.x() - r_mid_) / r_half_, -1.0, 1.0), options_.n_chebyshev, t.data());
-            for (int m = 0; m < nc1; ++m) G(row, nc1 + m) = t[m];
+            for (int m = 0; m < nc1; ++m)
+                G(row, nc1 + m) = t[m];
             ++row;
         }
     }
@@ -115,13 +119,16 @@ CmsRing::CmsRing(const RingFe& fe, const RingSection& section, const CmsOptions&
             for (Eigen::SparseMatrix<double>::InnerIterator it(fm.stiffness, col); it; ++it) {
                 const int ri = interior_index[it.row()];
                 if (ri < 0) continue;
-                if (interior_index[col] >= 0) tkii.emplace_back(ri, interior_index[col], it.value());
-                else if (interface_row[col] >= 0) tkib.emplace_back(ri, interface_row[col], it.value());
+                if (interior_index[col] >= 0)
+                    tkii.emplace_back(ri, interior_index[col], it.value());
+                else if (interface_row[col] >= 0)
+                    tkib.emplace_back(ri, interface_row[col], it.value());
             }
         for (int col = 0; col < N; ++col)
             for (Eigen::SparseMatrix<double>::InnerIterator it(fm.mass, col); it; ++it) {
                 const int ri = interior_index[it.row()];
-                if (ri >= 0 && interior_index[col] >= 0) tmii.emplace_back(ri, interior_index[col], it.value());
+                if (ri >= 0 && interior_index[col] >= 0)
+                    tmii.emplace_back(ri, interior_index[col], it.value());
             }
         Eigen::SparseMatrix<double> Kii(ni, ni), Mii(ni, ni), Kib(ni, G.rows());
         Kii.setFromTriplets(tkii.begin(), tkii.end());
@@ -131,7 +138,8 @@ CmsRing::CmsRing(const RingFe& fe, const RingSection& section, const CmsOptions&
         // Constraint modes: interface = G, interior = -Kii^-1 Kib G.
         Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kii);
         if (ldlt.info() != Eigen::Success)
-            throw common::Error("CMS: fixed-interface stiffness of harmonic " + std::to_string(n) + " is singular");
+            throw common::Error("CMS: fixed-interface stiffness of harmonic " + std::to_string(n) +
+                                " is singular");
         const Eigen::MatrixXd Xi = -ldlt.solve(Eigen::MatrixXd(Kib * G));
 
         // Fixed-interface normal modes.
@@ -157,11 +165,14 @@ CmsRing::CmsRing(const RingFe& fe, const RingSection& section, const CmsOptions&
         const int b = n_constraint + keep + (h.rotation ? 1 : 0);
         h.psi = Eigen::MatrixXd::Zero(N, b);
         for (int i = 0; i < N; ++i) {
-            if (interface_row[i] >= 0) h.psi.row(i).head(n_constraint) = G.row(interface_row[i]);
-            else if (interior_index[i] >= 0) h.psi.row(i).head(n_constraint) = Xi.row(interior_index[i]);
+            if (interface_row[i] >= 0)
+                h.psi.row(i).head(n_constraint) = G.row(interface_row[i]);
+            else if (interior_index[i] >= 0)
+                h.psi.row(i).head(n_constraint) = Xi.row(interior_index[i]);
         }
         for (int k = 0; k < keep; ++k) {
-            for (int j = 0; j < ni; ++j) h.psi(interior[j], n_constraint + k) = fixed.shapes(j, k);
+            for (int j = 0; j < ni; ++j)
+                h.psi(interior[j], n_constraint + k) = fixed.shapes(j, k);
             normalise_mode(h.psi.col(n_constraint + k));
         }
         if (h.rotation) {
@@ -174,7 +185,8 @@ CmsRing::CmsRing(const RingFe& fe, const RingSection& section, const CmsOptions&
         h.k = 0.5 * (h.k + h.k.transpose()).eval();
         for (int c = 0; c < 3; ++c) {
             Eigen::MatrixXd pc = Eigen::MatrixXd::Zero(N, b);
-            for (int i = c; i < N; i += 3) pc.row(i) = h.psi.row(i);
+            for (int i = c; i < N; i += 3)
+                pc.row(i) = h.psi.row(i);
             h.m_c[c] = pc.transpose() * (fm.mass * pc);
             h.m_c[c] = 0.5 * (h.m_c[c] + h.m_c[c].transpose()).eval();
         }
@@ -220,12 +232,15 @@ int CmsRing::axial_rotation_index() const {
     return options_.axial_rotation ? blocks_[0].offset + blocks_[0].size - 1 : -1;
 }
 
-double CmsRing::rho(double z) const { return (section_.raceway_radius(z) - r_mid_) / r_half_; }
+double CmsRing::rho(double z) const {
+    return (section_.raceway_radius(z) - r_mid_) / r_half_;
+}
 
 void CmsRing::check_z(double z) const {
     if (!(std::abs(z) <= z0_ * (1.0 + 1e-9)))
-        throw common::Error("raceway axial position z = " + common::format_value(z) + " m is outside the groove [" +
-                            common::format_value(-z0_) + ", " + common::format_value(z0_) + "] m");
+        throw common::Error("raceway axial position z = " + common::format_value(z) +
+                            " m is outside the groove [" + common::format_value(-z0_) + ", " +
+                            common::format_value(z0_) + "] m");
 }
 
 void CmsRing::evaluate(double theta, double z, double* c, double* s, double* tz, double* tr) const {
@@ -247,7 +262,8 @@ Eigen::Matrix<double, 2, Eigen::Dynamic> CmsRing::raceway_map(double theta, doub
     return out;
 }
 
-void CmsRing::raceway_map(double theta, double z, Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const {
+void CmsRing::raceway_map(double theta, double z,
+                          Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const {
     check_z(z);
     assert(out.cols() == size_);
     double c[max_fourier + 1], s[max_fourier + 1], tz[max_chebyshev + 1], tr[max_chebyshev + 1];
@@ -263,7 +279,8 @@ void CmsRing::raceway_map(double theta, double z, Eigen::Ref<Eigen::Matrix<doubl
     }
 }
 
-void CmsRing::raceway_map_dz(double theta, double z, Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const {
+void CmsRing::raceway_map_dz(double theta, double z,
+                             Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const {
     check_z(z);
     assert(out.cols() == size_);
     double c[max_fourier + 1], s[max_fourier + 1], tz[max_chebyshev + 1], tr[max_chebyshev + 1];
@@ -347,7 +364,8 @@ Eigen::VectorXd CmsRing::harmonic_amplitudes(const Eigen::Ref<const Eigen::Vecto
     return harmonics_[n].psi * q.segment(blk.offset, blk.size);
 }
 
-Eigen::Vector3d CmsRing::node_displacement(const Eigen::Ref<const Eigen::VectorXd>& q, int node, double theta) const {
+Eigen::Vector3d CmsRing::node_displacement(const Eigen::Ref<const Eigen::VectorXd>& q, int node,
+                                           double theta) const {
     if (node < 0 || node >= node_count_)
         throw common::Error("CMS: node = " + std::to_string(node) + " is out of range [0, " +
                             std::to_string(node_count_ - 1) + "]");
@@ -355,7 +373,8 @@ Eigen::Vector3d CmsRing::node_displacement(const Eigen::Ref<const Eigen::VectorX
     for (const CmsBlock& blk : blocks_) {
         const Eigen::MatrixXd& psi = harmonics_[blk.harmonic].psi;
         Eigen::Vector3d U;
-        for (int c = 0; c < 3; ++c) U(c) = psi.row(3 * node + c).dot(q.segment(blk.offset, blk.size));
+        for (int c = 0; c < 3; ++c)
+            U(c) = psi.row(3 * node + c).dot(q.segment(blk.offset, blk.size));
         const double a = blk.harmonic * theta;
         if (blk.harmonic == 0) {
             u += U;
@@ -371,12 +390,14 @@ Eigen::Vector3d CmsRing::node_displacement(const Eigen::Ref<const Eigen::VectorX
 std::vector<HarmonicEnergy> CmsRing::harmonic_energy(const Eigen::Ref<const Eigen::VectorXd>& q) const {
     assert(q.size() == size_);
     std::vector<HarmonicEnergy> out(options_.n_fourier + 1);
-    for (int n = 0; n <= options_.n_fourier; ++n) out[n].harmonic = n;
+    for (int n = 0; n <= options_.n_fourier; ++n)
+        out[n].harmonic = n;
     for (const CmsBlock& blk : blocks_) {
         const Harmonic& h = harmonics_[blk.harmonic];
         const auto qb = q.segment(blk.offset, blk.size);
         HarmonicEnergy& e = out[blk.harmonic];
-        for (int c = 0; c < 3; ++c) e.mass_norm(c) += qb.dot(h.m_c[c] * qb);
+        for (int c = 0; c < 3; ++c)
+            e.mass_norm(c) += qb.dot(h.m_c[c] * qb);
         e.strain_energy += 0.5 * qb.dot(h.k * qb);
     }
     return out;

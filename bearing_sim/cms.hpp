@@ -28,29 +28,28 @@
 ///
 /// Reduced DOF layout (generalised coordinates q, all displacements [m]): blocks in the order
 ///   n = 0 (cos), n = 1 cos, n = 1 sin, n = 2 cos, n = 2 sin, ..., n = N_f sin;
-/// inside a block: [a_r m = 0..N_c | a_z m = 0..N_c | fixed-interface modal coordinates | (n = 0 only, optional)
-/// axial rotation]. Constraint coordinates are exactly the amplitudes a, b of eqs 17-18 (the modes vanish on
-/// the raceway). Modal coordinates are scaled so that the largest nodal displacement component of the mode is
-/// 1 m per unit coordinate. The rotation coordinate is the tangential displacement at the groove bottom
-/// radius: u_theta = q r / (d_o/2).
+/// inside a block: [a_r m = 0..N_c | a_z m = 0..N_c | fixed-interface modal coordinates | (n = 0 only,
+/// optional) axial rotation]. Constraint coordinates are exactly the amplitudes a, b of eqs 17-18 (the modes
+/// vanish on the raceway). Modal coordinates are scaled so that the largest nodal displacement component of
+/// the mode is 1 m per unit coordinate. The rotation coordinate is the tangential displacement at the groove
+/// bottom radius: u_theta = q r / (d_o/2).
 
 #include "bearing_sim/ring_fe.hpp"
 #include "bearing_sim/ring_section.hpp"
 
 #include <Eigen/Core>
-
 #include <array>
 #include <vector>
 
 namespace bearing {
 
-/// Sizes of the CMS reduction. The defaults give 17 blocks x (2 (N_c + 1) + 2) = 102 coordinates; for the 6202
-/// they reproduce the free modes below 20 kHz to 0.2 % (raising N_c to 2 changes them by < 0.02 %).
+/// Sizes of the CMS reduction. The defaults give 17 blocks x (2 (N_c + 1) + 2) = 102 coordinates; for the
+/// 6202 they reproduce the free modes below 20 kHz to 0.2 % (raising N_c to 2 changes them by < 0.02 %).
 struct CmsOptions {
-    int n_fourier = 8;          ///< N_f: harmonics 0 .. N_f [-], >= 1
-    int n_chebyshev = 1;        ///< N_c: Chebyshev orders 0 .. N_c per component [-], >= 1
-    int modes_per_harmonic = 2; ///< fixed-interface modes kept per harmonic and type [-], >= 0
-    double f_cut_hz = 0.0;      ///< also keep every fixed-interface mode below this frequency [Hz] (0: none)
+    int n_fourier = 8;           ///< N_f: harmonics 0 .. N_f [-], >= 1
+    int n_chebyshev = 1;         ///< N_c: Chebyshev orders 0 .. N_c per component [-], >= 1
+    int modes_per_harmonic = 2;  ///< fixed-interface modes kept per harmonic and type [-], >= 0
+    double f_cut_hz = 0.0;       ///< also keep every fixed-interface mode below this frequency [Hz] (0: none)
     bool axial_rotation = false; ///< add the rigid rotation about the bearing axis as a coordinate
 
     /// Throws common::Error naming the option and value when out of range.
@@ -62,19 +61,19 @@ enum class FourierType : int { cos = 0, sin = 1 };
 
 /// One diagonal block of the reduced model.
 struct CmsBlock {
-    int harmonic = 0;                  ///< n
+    int harmonic = 0; ///< n
     FourierType type = FourierType::cos;
-    int offset = 0;                    ///< index of the block's first coordinate in q
-    int size = 0;                      ///< number of coordinates
-    int n_modes = 0;                   ///< fixed-interface modes in the block
-    bool axial_rotation = false;       ///< last coordinate is the rigid rotation about the axis
+    int offset = 0;              ///< index of the block's first coordinate in q
+    int size = 0;                ///< number of coordinates
+    int n_modes = 0;             ///< fixed-interface modes in the block
+    bool axial_rotation = false; ///< last coordinate is the rigid rotation about the axis
 };
 
 /// Mode-labelling content of a reduced vector in one harmonic (cos and sin types summed).
 struct HarmonicEnergy {
-    int harmonic = 0;                                   ///< n
+    int harmonic = 0;                                    ///< n
     Eigen::Vector3d mass_norm = Eigen::Vector3d::Zero(); ///< u_c^T M u_c per component (r, theta, z) [kg m^2]
-    double strain_energy = 0.0;                         ///< q^T k q / 2 of the harmonic [J]
+    double strain_energy = 0.0;                          ///< q^T k q / 2 of the harmonic [J]
 };
 
 /// Reduced outer-ring model.
@@ -113,11 +112,14 @@ public:
     /// Same, into a preallocated 2 x size() matrix (no allocation).
     void raceway_map(double theta, double z, Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const;
     /// Derivative of raceway_map with respect to z [1/m] (for contact points sliding along the groove).
-    void raceway_map_dz(double theta, double z, Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const;
+    void raceway_map_dz(double theta, double z,
+                        Eigen::Ref<Eigen::Matrix<double, 2, Eigen::Dynamic>> out) const;
     /// Raceway displacement (u_r, u_z) [m] for coordinates q (no allocation).
-    Eigen::Vector2d raceway_displacement(const Eigen::Ref<const Eigen::VectorXd>& q, double theta, double z) const;
+    Eigen::Vector2d raceway_displacement(const Eigen::Ref<const Eigen::VectorXd>& q, double theta,
+                                         double z) const;
     /// Adds map^T (f_r, f_z) to the generalised force vector Q (no allocation).
-    void add_raceway_force(double theta, double z, const Eigen::Vector2d& force, Eigen::Ref<Eigen::VectorXd> Q) const;
+    void add_raceway_force(double theta, double z, const Eigen::Vector2d& force,
+                           Eigen::Ref<Eigen::VectorXd> Q) const;
 
     /// Coordinates of the six unit rigid motions as columns: translations x, y, z [1 m] and rotations about
     /// x, y, z [1 rad] about the ring centre (origin on the axis in the mid-plane). The z-rotation column is
@@ -125,12 +127,15 @@ public:
     Eigen::Matrix<double, Eigen::Dynamic, 6> rigid_body_coordinates() const;
 
     /// FE harmonic amplitude vector (3 DOF per node, ring_fe.hpp convention) of block (n, type) for q.
-    Eigen::VectorXd harmonic_amplitudes(const Eigen::Ref<const Eigen::VectorXd>& q, int n, FourierType type) const;
+    Eigen::VectorXd harmonic_amplitudes(const Eigen::Ref<const Eigen::VectorXd>& q, int n,
+                                        FourierType type) const;
     /// Physical displacement (u_r, u_theta, u_z) [m] of mesh node `node` at angle theta [rad] for q.
-    Eigen::Vector3d node_displacement(const Eigen::Ref<const Eigen::VectorXd>& q, int node, double theta) const;
+    Eigen::Vector3d node_displacement(const Eigen::Ref<const Eigen::VectorXd>& q, int node,
+                                      double theta) const;
     /// Per-harmonic, per-component content of q (for mode labels), harmonics 0 .. N_f.
     std::vector<HarmonicEnergy> harmonic_energy(const Eigen::Ref<const Eigen::VectorXd>& q) const;
-    /// Basis of harmonic n: columns are the FE harmonic vectors of the block's coordinates (same for cos/sin).
+    /// Basis of harmonic n: columns are the FE harmonic vectors of the block's coordinates (same for
+    /// cos/sin).
     const Eigen::MatrixXd& basis(int n) const { return harmonics_.at(n).psi; }
     /// Mesh node count of the underlying FE model.
     int node_count() const { return node_count_; }
@@ -142,10 +147,10 @@ public:
 private:
     /// Per-harmonic reduced data (shared by the cos and sin blocks).
     struct Harmonic {
-        Eigen::MatrixXd psi;                 ///< 3 nodes x b basis
-        Eigen::MatrixXd k, m;                ///< b x b reduced stiffness and mass
-        std::array<Eigen::MatrixXd, 3> m_c;  ///< b x b reduced mass of each component (r, theta, z)
-        Eigen::VectorXd fixed_hz;            ///< kept fixed-interface frequencies [Hz]
+        Eigen::MatrixXd psi;                ///< 3 nodes x b basis
+        Eigen::MatrixXd k, m;               ///< b x b reduced stiffness and mass
+        std::array<Eigen::MatrixXd, 3> m_c; ///< b x b reduced mass of each component (r, theta, z)
+        Eigen::VectorXd fixed_hz;           ///< kept fixed-interface frequencies [Hz]
         int n_modes = 0;
         bool rotation = false;
     };

@@ -3,7 +3,6 @@
 #include "common/error.hpp"
 
 #include <Eigen/Dense>
-
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -17,11 +16,17 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 /// 1-D quadratic Lagrange shape functions on nodes -1, 0, 1 and their derivatives.
-std::array<double, 3> lagrange2(double x) { return {0.5 * x * (x - 1.0), 1.0 - x * x, 0.5 * x * (x + 1.0)}; }
-std::array<double, 3> lagrange2_d(double x) { return {x - 0.5, -2.0 * x, x + 0.5}; }
+std::array<double, 3> lagrange2(double x) {
+    return {0.5 * x * (x - 1.0), 1.0 - x * x, 0.5 * x * (x + 1.0)};
+}
+std::array<double, 3> lagrange2_d(double x) {
+    return {x - 0.5, -2.0 * x, x + 0.5};
+}
 
 /// Circumferential integral weight of harmonic n: int cos^2(n theta) d theta.
-double harmonic_weight(int n) { return n == 0 ? 2.0 * pi : pi; }
+double harmonic_weight(int n) {
+    return n == 0 ? 2.0 * pi : pi;
+}
 
 } // namespace
 
@@ -73,7 +78,8 @@ RingFe::RingFe(RingMesh mesh, RingMaterial material) : mesh_(std::move(mesh)), m
                 if (sign == 0.0) sign = det > 0 ? 1.0 : -1.0;
                 if (!(det * sign > 0.0) || !(r > 0.0))
                     throw common::Error("ring FE: element " + std::to_string(e) +
-                                        " is inverted or degenerate (det J = " + common::format_value(det) + ")");
+                                        " is inverted or degenerate (det J = " + common::format_value(det) +
+                                        ")");
                 const Eigen::Matrix2d Ji = J.inverse();
                 for (int i = 0; i < 9; ++i) {
                     gp.dNdr(i) = Ji(0, 0) * dxi(i) + Ji(0, 1) * deta(i);
@@ -134,7 +140,8 @@ HarmonicMatrices RingFe::matrices(int n) const {
                 tk.emplace_back(3 * el[i / 3] + i % 3, 3 * el[j / 3] + j % 3, ke(i, j));
         for (int i = 0; i < 9; ++i)
             for (int j = 0; j < 9; ++j)
-                for (int k = 0; k < 3; ++k) tm.emplace_back(3 * el[i] + k, 3 * el[j] + k, me(i, j));
+                for (int k = 0; k < 3; ++k)
+                    tm.emplace_back(3 * el[i] + k, 3 * el[j] + k, me(i, j));
     }
     HarmonicMatrices out;
     out.stiffness.resize(dof_count(), dof_count());
@@ -146,13 +153,15 @@ HarmonicMatrices RingFe::matrices(int n) const {
 
 double RingFe::area() const {
     double a = 0.0;
-    for (const auto& gp : gauss_) a += gp.weight;
+    for (const auto& gp : gauss_)
+        a += gp.weight;
     return a;
 }
 
 double RingFe::mass() const {
     double m = 0.0;
-    for (const auto& gp : gauss_) m += gp.weight * gp.r;
+    for (const auto& gp : gauss_)
+        m += gp.weight * gp.r;
     return 2.0 * pi * material_.density * m;
 }
 
@@ -180,7 +189,8 @@ Eigen::MatrixXd RingFe::rigid_modes(int n) const {
 
 double RingFe::singular_shift(const HarmonicMatrices& m) const {
     double s = 0.0;
-    for (int i = 0; i < dof_count(); ++i) s += m.stiffness.coeff(i, i) / m.mass.coeff(i, i);
+    for (int i = 0; i < dof_count(); ++i)
+        s += m.stiffness.coeff(i, i) / m.mass.coeff(i, i);
     return 1e-10 * s / dof_count();
 }
 
@@ -192,7 +202,8 @@ ModeSet RingFe::free_modes(int n, int count) const {
         throw common::Error("ring FE: mode count = " + std::to_string(count) + " is out of range [1, " +
                             std::to_string(dof_count()) + "]");
     ModeSet out;
-    // M-orthonormal rigid modes (the two columns are M-orthogonal for a z-symmetric section; orthonormalise anyway).
+    // M-orthonormal rigid modes (the two columns are M-orthogonal for a z-symmetric section; orthonormalise
+    // anyway).
     Eigen::MatrixXd Rn = R;
     if (nr > 0) {
         const Eigen::MatrixXd G = R.transpose() * (m.mass * R);
@@ -225,7 +236,8 @@ Eigen::VectorXd RingFe::raceway_load(double z, double f_r, double f_z) const {
     const double z_lo = mesh_.nodes[edges.front()[0]].y(), z_hi = mesh_.nodes[edges.back()[2]].y();
     common::require_range("raceway axial position z", z, z_lo, z_hi, "m");
     std::size_t k = 0;
-    while (k + 1 < edges.size() && z > mesh_.nodes[edges[k][2]].y()) ++k;
+    while (k + 1 < edges.size() && z > mesh_.nodes[edges[k][2]].y())
+        ++k;
     const double z0 = mesh_.nodes[edges[k][0]].y(), z1 = mesh_.nodes[edges[k][1]].y(),
                  z2 = mesh_.nodes[edges[k][2]].y();
     // Solve z(xi) = z on the edge (quadratic, monotone) by Newton from the linear guess.

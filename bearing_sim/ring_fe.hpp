@@ -19,7 +19,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-
 #include <vector>
 
 namespace bearing {
@@ -65,8 +64,8 @@ public:
     double mass() const;
 
     /// Exact rigid-body modes of harmonic n as columns (cos type): n = 0: axial translation U_z = 1 and
-    /// rotation about the axis U_theta = r [m per rad]; n = 1: translation along x (U_r = 1, U_theta = -1) and
-    /// rotation about y (U_r = z, U_theta = -z, U_z = -r); n >= 2: none (zero columns).
+    /// rotation about the axis U_theta = r [m per rad]; n = 1: translation along x (U_r = 1, U_theta = -1)
+    /// and rotation about y (U_r = z, U_theta = -z, U_z = -r); n >= 2: none (zero columns).
     Eigen::MatrixXd rigid_modes(int n) const;
 
     /// The `count` lowest free-free modes of harmonic n (rigid modes included, eigenvalue = their Rayleigh

@@ -28,7 +28,8 @@ struct Columns {
 void append_graded(std::vector<double>& out, double a, double b, int n, double ratio) {
     const double q = n > 1 ? std::pow(ratio, 1.0 / (n - 1)) : 1.0;
     double total = 0.0;
-    for (int i = 0; i < n; ++i) total += std::pow(q, i);
+    for (int i = 0; i < n; ++i)
+        total += std::pow(q, i);
     double x = a;
     for (int i = 0; i < n; ++i) {
         const double h = (b - a) * std::pow(q, i) / total;
@@ -54,7 +55,8 @@ RingMesh build_grid(const Columns& c, double r_outer, int n_r) {
         for (int f = 0; f < n_r; ++f) {
             std::array<int, 9> el{};
             for (int b = 0; b < 3; ++b)
-                for (int a = 0; a < 3; ++a) el[a + 3 * b] = m.grid_node(2 * e + a, 2 * f + b);
+                for (int a = 0; a < 3; ++a)
+                    el[a + 3 * b] = m.grid_node(2 * e + a, 2 * f + b);
             m.elements.push_back(el);
         }
     for (int k = 0; k < m.columns; ++k) {
@@ -63,7 +65,8 @@ RingMesh build_grid(const Columns& c, double r_outer, int n_r) {
     }
     for (int e = 0; e < n_z; ++e)
         if (c.on_raceway[2 * e] && c.on_raceway[2 * e + 1] && c.on_raceway[2 * e + 2])
-            m.raceway_edges.push_back({m.grid_node(2 * e, 0), m.grid_node(2 * e + 1, 0), m.grid_node(2 * e + 2, 0)});
+            m.raceway_edges.push_back(
+                {m.grid_node(2 * e, 0), m.grid_node(2 * e + 1, 0), m.grid_node(2 * e + 2, 0)});
     return m;
 }
 
@@ -84,7 +87,8 @@ RingMesh mesh_ring_section(const RingSection& s, const MeshOptions& opt) {
     const double half_w = 0.5 * s.width;
     const double rs = s.shoulder_radius();
 
-    // Left shoulder from the side face z = -W/2 to the groove edge; element lengths shrink towards the groove.
+    // Left shoulder from the side face z = -W/2 to the groove edge; element lengths shrink towards the
+    // groove.
     std::vector<double> left{-half_w};
     append_graded(left, -half_w, -z0, opt.land_elements, 1.0 / opt.land_grading);
     Columns c;
@@ -115,7 +119,8 @@ RingMesh mesh_ring_section(const RingSection& s, const MeshOptions& opt) {
     return build_grid(c, s.outer_radius(), opt.radial_elements);
 }
 
-RingMesh mesh_rectangular_section(double r_inner, double r_outer, double z_min, double z_max, int n_r, int n_z) {
+RingMesh mesh_rectangular_section(double r_inner, double r_outer, double z_min, double z_max, int n_r,
+                                  int n_z) {
     common::require_positive("rectangular section r_inner", r_inner, "m");
     common::require_finite("rectangular section z_min", z_min, "m");
     if (!(r_outer > r_inner))

@@ -10,9 +10,13 @@ namespace bearing {
 
 namespace {
 
-std::string mm(double v) { return common::format_value(v) + " m"; }
+std::string mm(double v) {
+    return common::format_value(v) + " m";
+}
 
-[[noreturn]] void geometry_error(const std::string& what) { throw common::Error("outer ring section: " + what); }
+[[noreturn]] void geometry_error(const std::string& what) {
+    throw common::Error("outer ring section: " + what);
+}
 
 } // namespace
 
@@ -46,17 +50,18 @@ void RingSection::validate() const {
     common::require_positive("outer ring groove_bottom_diameter", groove_bottom_diameter, "m");
     common::require_positive("outer ring groove_radius", groove_radius, "m");
     if (!(shoulder_diameter < outer_diameter))
-        geometry_error("shoulder_diameter = " + mm(shoulder_diameter) + " must be < outer_diameter = " +
-                       mm(outer_diameter));
+        geometry_error("shoulder_diameter = " + mm(shoulder_diameter) +
+                       " must be < outer_diameter = " + mm(outer_diameter));
     if (!(groove_bottom_diameter > shoulder_diameter))
         geometry_error("groove_bottom_diameter = " + mm(groove_bottom_diameter) +
                        " must be > shoulder_diameter = " + mm(shoulder_diameter) + " (no groove)");
     if (!(groove_bottom_diameter < outer_diameter))
         geometry_error("groove_bottom_diameter = " + mm(groove_bottom_diameter) +
-                       " must be < outer_diameter = " + mm(outer_diameter) + " (groove deeper than the ring)");
+                       " must be < outer_diameter = " + mm(outer_diameter) +
+                       " (groove deeper than the ring)");
     if (!(groove_depth() < groove_radius))
-        geometry_error("groove depth = " + mm(groove_depth()) + " must be < groove_radius = " + mm(groove_radius) +
-                       " (the arc would exceed a half circle: undercut groove)");
+        geometry_error("groove depth = " + mm(groove_depth()) + " must be < groove_radius = " +
+                       mm(groove_radius) + " (the arc would exceed a half circle: undercut groove)");
     const double z0 = groove_half_width();
     if (!(z0 < 0.5 * width))
         geometry_error("groove width = " + mm(2.0 * z0) + " must be < width = " + mm(width) +
@@ -68,13 +73,17 @@ double RingSection::groove_half_width() const {
     return std::sqrt(std::max(0.0, groove_radius * groove_radius - c * c));
 }
 
-double RingSection::groove_half_angle() const { return std::asin(groove_half_width() / groove_radius); }
+double RingSection::groove_half_angle() const {
+    return std::asin(groove_half_width() / groove_radius);
+}
 
 double RingSection::raceway_radius(double z) const {
     return groove_centre_radius() + std::sqrt(std::max(0.0, groove_radius * groove_radius - z * z));
 }
 
-double RingSection::raceway_z_at_angle(double alpha) const { return groove_radius * std::sin(alpha); }
+double RingSection::raceway_z_at_angle(double alpha) const {
+    return groove_radius * std::sin(alpha);
+}
 
 Eigen::Vector2d RingSection::raceway_normal(double z) const {
     const Eigen::Vector2d p = raceway_point(z);

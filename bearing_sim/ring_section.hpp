@@ -14,11 +14,11 @@ namespace bearing {
 
 /// Geometry of the outer-ring cross-section. All lengths [m].
 struct RingSection {
-    double outer_diameter = 0.0;          ///< OD, 2 R_o [m]
-    double width = 0.0;                   ///< axial width W [m]
-    double shoulder_diameter = 0.0;       ///< land/shoulder (bore) diameter 2 R_s [m]
-    double groove_bottom_diameter = 0.0;  ///< raceway groove bottom diameter d_o [m]
-    double groove_radius = 0.0;           ///< groove curvature radius r_g [m]
+    double outer_diameter = 0.0;         ///< OD, 2 R_o [m]
+    double width = 0.0;                  ///< axial width W [m]
+    double shoulder_diameter = 0.0;      ///< land/shoulder (bore) diameter 2 R_s [m]
+    double groove_bottom_diameter = 0.0; ///< raceway groove bottom diameter d_o [m]
+    double groove_radius = 0.0;          ///< groove curvature radius r_g [m]
 
     /// Outer ring of a deep-groove ball bearing: r_g = f_o D, d_o = d_m + D + clearance/2
     /// (NOTES.md section 4). od, width, shoulder_d, pitch_d d_m, ball_d D, radial clearance [m];
@@ -36,8 +36,8 @@ struct RingSection {
     /// wider than the ring (no lands left).
     void validate() const;
 
-    double outer_radius() const { return 0.5 * outer_diameter; }               ///< R_o [m]
-    double shoulder_radius() const { return 0.5 * shoulder_diameter; }         ///< R_s [m]
+    double outer_radius() const { return 0.5 * outer_diameter; }                 ///< R_o [m]
+    double shoulder_radius() const { return 0.5 * shoulder_diameter; }           ///< R_s [m]
     double groove_bottom_radius() const { return 0.5 * groove_bottom_diameter; } ///< d_o/2 [m]
     /// Radius of the groove's centre of curvature r_c = d_o/2 - r_g [m].
     double groove_centre_radius() const { return groove_bottom_radius() - groove_radius; }

@@ -5,7 +5,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,7 +15,8 @@
 namespace bearing {
 
 Eigen::VectorXd ModeSet::frequencies_hz() const {
-    return eigenvalues.unaryExpr([](double l) { return std::sqrt(std::max(l, 0.0)) / (2.0 * std::numbers::pi); });
+    return eigenvalues.unaryExpr(
+        [](double l) { return std::sqrt(std::max(l, 0.0)) / (2.0 * std::numbers::pi); });
 }
 
 namespace {
@@ -68,7 +68,8 @@ ModeSet lowest_modes(const SpMat& K, const SpMat& M, int count, const Eigen::Mat
     if (d > 0) {
         const Eigen::MatrixXd G = R.transpose() * (M * R);
         Eigen::LLT<Eigen::MatrixXd> llt(G);
-        if (llt.info() != Eigen::Success) throw common::Error("subspace iteration: dependent deflation vectors");
+        if (llt.info() != Eigen::Success)
+            throw common::Error("subspace iteration: dependent deflation vectors");
         R = llt.matrixU().solve<Eigen::OnTheRight>(R);
     }
     const Eigen::MatrixXd MR = d > 0 ? Eigen::MatrixXd(M * R) : Eigen::MatrixXd(n, 0);
@@ -83,7 +84,8 @@ ModeSet lowest_modes(const SpMat& K, const SpMat& M, int count, const Eigen::Mat
         throw common::Error("subspace iteration: factorisation of K + shift M failed (shift = " +
                             common::format_value(opt.shift) + ")");
 
-    const Eigen::Index p = std::min<Eigen::Index>(n - d, std::max<Eigen::Index>(2 * count, count + opt.extra_vectors));
+    const Eigen::Index p =
+        std::min<Eigen::Index>(n - d, std::max<Eigen::Index>(2 * count, count + opt.extra_vectors));
     std::mt19937 rng(12345u);
     std::uniform_real_distribution<double> uni(-1.0, 1.0);
     Eigen::MatrixXd X = Eigen::MatrixXd::NullaryExpr(n, p, [&]() { return uni(rng); });
@@ -105,7 +107,8 @@ ModeSet lowest_modes(const SpMat& K, const SpMat& M, int count, const Eigen::Mat
         const double floor = 1e-6 * std::abs(lambda(count - 1));
         bool converged = it >= 3;
         for (int i = 0; i < count && converged; ++i)
-            converged = std::abs(lambda(i) - lambda_old(i)) <= opt.tolerance * std::max(std::abs(lambda(i)), floor);
+            converged =
+                std::abs(lambda(i) - lambda_old(i)) <= opt.tolerance * std::max(std::abs(lambda(i)), floor);
         lambda_old = lambda;
         if (converged) {
             out.eigenvalues = lambda.head(count);

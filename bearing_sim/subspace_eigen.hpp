@@ -13,9 +13,9 @@ namespace bearing {
 
 /// Eigenpairs in ascending order; shapes are M-orthonormal (x_i^T M x_j = delta_ij).
 struct ModeSet {
-    Eigen::VectorXd eigenvalues;   ///< lambda = omega^2 [rad^2/s^2]
-    Eigen::MatrixXd shapes;        ///< one column per mode
-    int iterations = 0;            ///< subspace iterations used
+    Eigen::VectorXd eigenvalues; ///< lambda = omega^2 [rad^2/s^2]
+    Eigen::MatrixXd shapes;      ///< one column per mode
+    int iterations = 0;          ///< subspace iterations used
 
     /// Natural frequencies f = sqrt(max(lambda, 0)) / (2 pi) [Hz].
     Eigen::VectorXd frequencies_hz() const;
@@ -23,10 +23,11 @@ struct ModeSet {
 
 /// Options of the subspace iteration.
 struct SubspaceOptions {
-    double shift = 0.0;       ///< factorise K + shift M [rad^2/s^2], >= 0 (a small positive value for singular K)
-    double tolerance = 1e-9;  ///< relative change of each wanted eigenvalue between iterations (rounding limits it to ~1e-10 for slender rings)
+    double shift = 0.0; ///< factorise K + shift M [rad^2/s^2], >= 0 (a small positive value for singular K)
+    double tolerance = 1e-9;  ///< relative change of each wanted eigenvalue between iterations (rounding
+                              ///< limits it to ~1e-10 for slender rings)
     int max_iterations = 400; ///< throws common::Error when not converged by then
-    int extra_vectors = 8;    ///< subspace size = max(2 count, count + extra_vectors), capped by the free size
+    int extra_vectors = 8; ///< subspace size = max(2 count, count + extra_vectors), capped by the free size
 };
 
 /// The `count` lowest eigenpairs of K x = lambda M x in the M-orthogonal complement of the columns of

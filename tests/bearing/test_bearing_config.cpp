@@ -1,9 +1,8 @@
 #include "bearing_sim/bearing_config.hpp"
 #include "common/error.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <string>
 
 using namespace bearing;
@@ -44,18 +43,23 @@ TEST(BearingConfig, OverridesAreRecorded) {
 }
 
 TEST(BearingConfig, ImpossibleGeometryNamesTheKey) {
-    EXPECT_NE(error_of({"geometry.inner_conformity=0.49"}).find("geometry.inner_conformity = 0.49"), std::string::npos);
-    EXPECT_NE(error_of({"geometry.radial_clearance=2e-3"}).find("geometry.radial_clearance"), std::string::npos);
+    EXPECT_NE(error_of({"geometry.inner_conformity=0.49"}).find("geometry.inner_conformity = 0.49"),
+              std::string::npos);
+    EXPECT_NE(error_of({"geometry.radial_clearance=2e-3"}).find("geometry.radial_clearance"),
+              std::string::npos);
     EXPECT_NE(error_of({"geometry.radial_clearance=7e-4"}).find("can never touch"), std::string::npos);
     EXPECT_NE(error_of({"geometry.outer_diameter=30e-3"}).find("geometry.outer_diameter"), std::string::npos);
     EXPECT_NE(error_of({"geometry.outer_shoulder_diameter=36e-3"}).find("geometry.outer_shoulder_diameter"),
               std::string::npos);
     EXPECT_NE(error_of({"geometry.ball_diameter=14e-3"}).find("half the pitch diameter"), std::string::npos);
-    EXPECT_NE(error_of({"geometry.width=2e-3"}).find("narrower than the outer raceway groove"), std::string::npos);
-    EXPECT_NE(error_of({"contact.model=ehl-table", "contact.table="}).find("contact.table"), std::string::npos);
+    EXPECT_NE(error_of({"geometry.width=2e-3"}).find("narrower than the outer raceway groove"),
+              std::string::npos);
+    EXPECT_NE(error_of({"contact.model=ehl-table", "contact.table="}).find("contact.table"),
+              std::string::npos);
     EXPECT_NE(error_of({"contact.model=ehl-table", "contact.table=/no/such/table.h5"}).find("does not exist"),
               std::string::npos);
-    EXPECT_NE(error_of({"sweep.speed_min=100", "sweep.speed_max=50"}).find("sweep.speed_max"), std::string::npos);
+    EXPECT_NE(error_of({"sweep.speed_min=100", "sweep.speed_max=50"}).find("sweep.speed_max"),
+              std::string::npos);
     EXPECT_NE(error_of({"operating.axial_load=-1"}).find("operating.axial_load = -1"), std::string::npos);
     EXPECT_NE(error_of({"operating.axial_load=nan"}).find("not a finite number"), std::string::npos);
 }
@@ -65,7 +69,8 @@ TEST(BearingConfig, PositionsInFileErrors) {
         parse_bearing_config("name = \"x\"\n[geometry]\nballs = 8\nball_diametre = 1e-3\n", "bad.toml");
         FAIL();
     } catch (const common::Error& e) {
-        EXPECT_EQ(std::string(e.what()),
-                  "bad.toml:4:1: unknown key 'geometry.ball_diametre' (did you mean 'geometry.ball_diameter'?)");
+        EXPECT_EQ(
+            std::string(e.what()),
+            "bad.toml:4:1: unknown key 'geometry.ball_diametre' (did you mean 'geometry.ball_diameter'?)");
     }
 }

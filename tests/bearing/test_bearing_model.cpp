@@ -7,11 +7,9 @@
 #include "common/ehl_fits.hpp"
 #include "common/ehl_table.hpp"
 
-#include <filesystem>
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <filesystem>
+#include <gtest/gtest.h>
 #include <map>
 #include <numbers>
 
@@ -25,8 +23,9 @@ BearingConfig reference(std::vector<std::string> overrides = {}) {
 
 RingSection section_of(const BearingConfig& c) {
     const auto& g = c.geometry;
-    return RingSection::deep_groove_outer(g.outer_diameter, g.width, g.outer_shoulder_diameter, g.pitch_diameter,
-                                          g.ball_diameter, g.outer_conformity, g.radial_clearance);
+    return RingSection::deep_groove_outer(g.outer_diameter, g.width, g.outer_shoulder_diameter,
+                                          g.pitch_diameter, g.ball_diameter, g.outer_conformity,
+                                          g.radial_clearance);
 }
 
 std::shared_ptr<const OuterRing> rigid_ring(const BearingConfig& c) {
@@ -52,13 +51,14 @@ TEST(BearingModel, RigidRingDryStaticsEqualsHarris) {
 
 TEST(BearingModel, JacobianMatchesFiniteDifferences) {
     for (const char* law : {"dry", "ehl-fit"}) {
-        const BearingConfig c = reference({std::string("contact.model=") + law, "operating.shaft_speed=6000",
-                                           "operating.radial_load=20"});
+        const BearingConfig c = reference(
+            {std::string("contact.model=") + law, "operating.shaft_speed=6000", "operating.radial_load=20"});
         BearingModel model(c, rigid_ring(c));
         const StaticResult s = solve_static(model);
         ASSERT_TRUE(s.converged) << s.message;
         Eigen::VectorXd x = s.x;
-        for (int i = 0; i < x.size(); ++i) x(i) += 1e-8 * std::sin(1.0 + i); // off equilibrium
+        for (int i = 0; i < x.size(); ++i)
+            x(i) += 1e-8 * std::sin(1.0 + i); // off equilibrium
         const int n = model.size();
         const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
         Eigen::MatrixXd K(n, n);
@@ -90,7 +90,8 @@ TEST(BearingModel, RigidRingModesAndLabels) {
     const auto modes = solve_modes(model, s.x, 1e6);
     ASSERT_EQ(modes.size(), static_cast<std::size_t>(model.size()));
     std::map<std::string, int> count;
-    for (const auto& m : modes) count[m.label]++;
+    for (const auto& m : modes)
+        count[m.label]++;
     EXPECT_EQ(count["tilting"], 2);
     EXPECT_EQ(count["axial"], 1);
     EXPECT_EQ(count["radial"], 2);
@@ -163,8 +164,10 @@ TEST(BearingModel, TableContactLawMatchesFitLawWithAFitTable) {
     // A table filled from the paper's fits on the default axes must reproduce the ehl-fit bearing
     // (differences: interpolation in M, L, ln kappa; the fits' kink at kappa = 0.22 is smoothed).
     std::vector<double> M, L{0, 1, 2.5, 5, 7.5, 10, 15, 20, 25}, K;
-    for (int i = 0; i < 31; ++i) M.push_back(5.0 * std::pow(2e4 / 5.0, i / 30.0));
-    for (int i = 0; i < 7; ++i) K.push_back(0.05 * std::pow(20.0, i / 6.0));
+    for (int i = 0; i < 31; ++i)
+        M.push_back(5.0 * std::pow(2e4 / 5.0, i / 30.0));
+    for (int i = 0; i < 7; ++i)
+        K.push_back(0.05 * std::pow(20.0, i / 6.0));
     common::EhlTable t(M, L, K);
     for (std::size_t ik = 0; ik < K.size(); ++ik)
         for (std::size_t iL = 0; iL < L.size(); ++iL)
@@ -188,7 +191,8 @@ TEST(BearingModel, TableContactLawMatchesFitLawWithAFitTable) {
     for (std::size_t s = 0; s < sf.balls.size(); ++s) {
         EXPECT_NEAR(st.balls[s].inner.angle, sf.balls[s].inner.angle, 0.02 * std::numbers::pi / 180);
         EXPECT_NEAR(st.balls[s].inner.force, sf.balls[s].inner.force, 0.002 * sf.balls[s].inner.force);
-        EXPECT_NEAR(st.balls[s].inner.stiffness, sf.balls[s].inner.stiffness, 0.01 * sf.balls[s].inner.stiffness);
+        EXPECT_NEAR(st.balls[s].inner.stiffness, sf.balls[s].inner.stiffness,
+                    0.01 * sf.balls[s].inner.stiffness);
         EXPECT_NEAR(st.balls[s].inner.damping, sf.balls[s].inner.damping, 0.005 * sf.balls[s].inner.damping);
     }
 }

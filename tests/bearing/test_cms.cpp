@@ -6,11 +6,10 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <gtest/gtest.h>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -76,8 +75,8 @@ Eigen::VectorXd reduced_static(const CmsRing& cms, const Eigen::VectorXd& Q) {
 }
 
 /// Physical displacement of a node at theta from full harmonic solutions (cos and sin amplitudes per n).
-Eigen::Vector3d full_displacement(const std::vector<Eigen::VectorXd>& uc, const std::vector<Eigen::VectorXd>& us,
-                                  int node, double theta) {
+Eigen::Vector3d full_displacement(const std::vector<Eigen::VectorXd>& uc,
+                                  const std::vector<Eigen::VectorXd>& us, int node, double theta) {
     Eigen::Vector3d u = uc[0].segment<3>(3 * node);
     for (std::size_t n = 1; n < uc.size(); ++n) {
         const Eigen::Vector3d a = uc[n].segment<3>(3 * node), b = us[n].segment<3>(3 * node);
@@ -136,15 +135,17 @@ TEST(Cms, ReducedModesMatchFullModelBelow20kHz) {
     for (int n = 0; n <= md.cms.options().n_fourier; ++n) {
         const CmsBlock& b = md.cms.block(n, FourierType::cos);
         Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
-            md.cms.stiffness().block(b.offset, b.offset, b.size, b.size), md.cms.mass().block(b.offset, b.offset, b.size, b.size));
+            md.cms.stiffness().block(b.offset, b.offset, b.size, b.size),
+            md.cms.mass().block(b.offset, b.offset, b.size, b.size));
         std::vector<double> reduced;
         for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
             reduced.push_back(std::sqrt(std::max(es.eigenvalues()(i), 0.0)) / (2 * pi));
         const Eigen::VectorXd full_all = md.fe.free_modes(n, 6).frequencies_hz();
         std::vector<double> full;
         for (Eigen::Index i = 0; i < full_all.size(); ++i)
-            if (!(n == 0 && i == 1)) full.push_back(full_all(i)); // n = 0 rotation about the axis: not in the CMS
-        ASSERT_GT(full.back(), f_max) << n; // enough full modes computed to cover the band
+            if (!(n == 0 && i == 1))
+                full.push_back(full_all(i)); // n = 0 rotation about the axis: not in the CMS
+        ASSERT_GT(full.back(), f_max) << n;  // enough full modes computed to cover the band
         for (std::size_t i = 0; i < full.size() && full[i] < f_max; ++i) {
             if (full[i] < 1.0) { // rigid
                 EXPECT_LT(reduced[i], 1.0) << "n = " << n << " rigid mode " << i;
@@ -153,8 +154,10 @@ TEST(Cms, ReducedModesMatchFullModelBelow20kHz) {
             ++compared_elastic;
             const double err = reduced[i] / full[i] - 1.0;
             worst = std::max(worst, std::abs(err));
-            EXPECT_LT(std::abs(err), 0.01) << "n = " << n << " mode " << i << ": full " << full[i] << " Hz, CMS " << reduced[i];
-            std::printf("n=%d mode %zu: full %.1f Hz, CMS %.1f Hz (%+.3f %%)\n", n, i, full[i], reduced[i], 100 * err);
+            EXPECT_LT(std::abs(err), 0.01)
+                << "n = " << n << " mode " << i << ": full " << full[i] << " Hz, CMS " << reduced[i];
+            std::printf("n=%d mode %zu: full %.1f Hz, CMS %.1f Hz (%+.3f %%)\n", n, i, full[i], reduced[i],
+                        100 * err);
         }
     }
     EXPECT_GE(compared_elastic, 3); // in-plane n = 2, 3 and out-of-plane n = 2
@@ -173,7 +176,8 @@ TEST(Cms, RigidBodyMotionsAreExact) {
     for (int c = 0; c < 6; ++c) {
         const Eigen::VectorXd q = R.col(c);
         // Zero strain energy up to round-off: Rayleigh frequency below 0.1 Hz (first elastic mode: 5.3 kHz).
-        const double f_rayleigh = std::sqrt(std::abs(q.dot(cms.stiffness() * q)) / q.dot(cms.mass() * q)) / (2 * pi);
+        const double f_rayleigh =
+            std::sqrt(std::abs(q.dot(cms.stiffness() * q)) / q.dot(cms.mass() * q)) / (2 * pi);
         EXPECT_LT(f_rayleigh, 0.1) << "motion " << c;
         // Translations carry the ring mass.
         if (c < 3) {
@@ -186,14 +190,27 @@ TEST(Cms, RigidBodyMotionsAreExact) {
                 const double r = nodes[i].x(), z = nodes[i].y();
                 Eigen::Vector3d exact; // (u_r, u_theta, u_z)
                 switch (c) {
-                case 0: exact = {ct, -st, 0.0}; break;
-                case 1: exact = {st, ct, 0.0}; break;
-                case 2: exact = {0.0, 0.0, 1.0}; break;
-                case 3: exact = {-z * st, -z * ct, r * st}; break;
-                case 4: exact = {z * ct, -z * st, -r * ct}; break;
-                default: exact = {0.0, r, 0.0}; break;
+                case 0:
+                    exact = {ct, -st, 0.0};
+                    break;
+                case 1:
+                    exact = {st, ct, 0.0};
+                    break;
+                case 2:
+                    exact = {0.0, 0.0, 1.0};
+                    break;
+                case 3:
+                    exact = {-z * st, -z * ct, r * st};
+                    break;
+                case 4:
+                    exact = {z * ct, -z * st, -r * ct};
+                    break;
+                default:
+                    exact = {0.0, r, 0.0};
+                    break;
                 }
-                err = std::max(err, (cms.node_displacement(q, i, th) - exact).norm() / (c < 3 ? 1.0 : 0.0175));
+                err =
+                    std::max(err, (cms.node_displacement(q, i, th) - exact).norm() / (c < 3 ? 1.0 : 0.0175));
             }
             // Raceway map: u_r, u_z of the analytic interface functions.
             for (double z : {-1.2e-3, 0.0, 0.9e-3}) {
@@ -201,12 +218,24 @@ TEST(Cms, RigidBodyMotionsAreExact) {
                 const Eigen::Vector2d u = cms.raceway_displacement(q, th, z);
                 Eigen::Vector2d exact;
                 switch (c) {
-                case 0: exact = {ct, 0.0}; break;
-                case 1: exact = {st, 0.0}; break;
-                case 2: exact = {0.0, 1.0}; break;
-                case 3: exact = {-z * st, r * st}; break;
-                case 4: exact = {z * ct, -r * ct}; break;
-                default: exact = {0.0, 0.0}; break;
+                case 0:
+                    exact = {ct, 0.0};
+                    break;
+                case 1:
+                    exact = {st, 0.0};
+                    break;
+                case 2:
+                    exact = {0.0, 1.0};
+                    break;
+                case 3:
+                    exact = {-z * st, r * st};
+                    break;
+                case 4:
+                    exact = {z * ct, -r * ct};
+                    break;
+                default:
+                    exact = {0.0, 0.0};
+                    break;
                 }
                 EXPECT_LT((u - exact).norm(), 1e-12) << c;
             }
@@ -216,11 +245,12 @@ TEST(Cms, RigidBodyMotionsAreExact) {
 }
 
 TEST(Cms, StaticPointLoadMatchesFullModelAwayFromTheLoad) {
-    // 100 N normal contact force at theta0 = 0.7 rad and contact angle 15 deg. Full model: the same point load
-    // expanded in the same harmonics 0..N_f (edge shape functions), solved per harmonic; both models use inertia
-    // relief for the rigid modes. Compared: displacement of every mesh node (at theta0 and 3 other angles),
-    // except within 1 mm of the load point where the full model has the line-load (log) singularity the
-    // smooth interface functions cannot represent. Measure: max |u_cms - u_full| / max |u_full| at that angle.
+    // 100 N normal contact force at theta0 = 0.7 rad and contact angle 15 deg. Full model: the same point
+    // load expanded in the same harmonics 0..N_f (edge shape functions), solved per harmonic; both models use
+    // inertia relief for the rigid modes. Compared: displacement of every mesh node (at theta0 and 3 other
+    // angles), except within 1 mm of the load point where the full model has the line-load (log) singularity
+    // the smooth interface functions cannot represent. Measure: max |u_cms - u_full| / max |u_full| at that
+    // angle.
     const Model& md = model();
     const RingSection& s = md.section;
     const double th0 = 0.7, zc = s.raceway_z_at_angle(15.0 * pi / 180.0);
@@ -246,8 +276,9 @@ TEST(Cms, StaticPointLoadMatchesFullModelAwayFromTheLoad) {
             umax = std::max(umax, uf.norm());
             emax = std::max(emax, (uf - ur).norm());
         }
-        std::printf("static 100 N: theta - theta0 = %.3f rad: max |u_full| = %.4f um, max error = %.4f um (%.2f %%)\n", dth,
-                    1e6 * umax, 1e6 * emax, 100 * emax / umax);
+        std::printf("static 100 N: theta - theta0 = %.3f rad: max |u_full| = %.4f um, max error = %.4f um "
+                    "(%.2f %%)\n",
+                    dth, 1e6 * umax, 1e6 * emax, 100 * emax / umax);
         EXPECT_LT(emax, 0.03 * umax) << "dtheta = " << dth;
     }
     // Raceway point opposite the load, radial component.
@@ -277,20 +308,24 @@ TEST(Cms, MovingLoadGivesSmoothResponse) {
     // Around the circumference: the ring is axisymmetric, so the compliance must not depend on theta at all.
     const double zc = s.raceway_z_at_angle(0.25);
     const double c0 = compliance(0.0, zc);
-    for (int k = 1; k <= 97; ++k) EXPECT_NEAR(compliance(2 * pi * k / 97.0, zc), c0, 1e-9 * c0);
+    for (int k = 1; k <= 97; ++k)
+        EXPECT_NEAR(compliance(2 * pi * k / 97.0, zc), c0, 1e-9 * c0);
     // Across the groove, through and between FE raceway nodes: smooth (no kinks or steps). Third differences
     // of a smooth function scale as h^3 (ratio 8 when h halves); a kink gives 2, a step 1.
     const double z0 = s.groove_half_width();
     auto max_third_difference = [&](int intervals) {
         std::vector<double> c;
-        for (int i = 0; i <= intervals; ++i) c.push_back(compliance(0.3, z0 * (-0.9 + 1.8 * i / intervals)));
+        for (int i = 0; i <= intervals; ++i)
+            c.push_back(compliance(0.3, z0 * (-0.9 + 1.8 * i / intervals)));
         double m = 0.0;
-        for (std::size_t i = 3; i < c.size(); ++i) m = std::max(m, std::abs(c[i] - 3 * c[i - 1] + 3 * c[i - 2] - c[i - 3]));
+        for (std::size_t i = 3; i < c.size(); ++i)
+            m = std::max(m, std::abs(c[i] - 3 * c[i - 1] + 3 * c[i - 2] - c[i - 3]));
         return m;
     };
     // 160 intervals: h = 15 um, about 1/10 of the FE raceway node spacing.
     const double ratio = max_third_difference(160) / max_third_difference(320);
-    std::printf("moving load across the groove: compliance %.4g .. %.4g m/N, third-difference ratio %.2f (smooth -> 8)\n",
+    std::printf("moving load across the groove: compliance %.4g .. %.4g m/N, third-difference ratio %.2f "
+                "(smooth -> 8)\n",
                 compliance(0.3, 0.9 * z0), compliance(0.3, 0.0), ratio);
     EXPECT_GT(ratio, 6.5);
     EXPECT_LT(ratio, 10.0);
@@ -320,15 +355,18 @@ TEST(Cms, RacewayMapIsConsistent) {
         EXPECT_NEAR(un(0), ua(0), 1e-12 * q.norm());
         EXPECT_NEAR(un(2), ua(1), 1e-12 * q.norm());
     }
-    expect_error([&] { (void)cms.raceway_map(0.0, 1.5e-3); }, "raceway axial position z = 0.0015 m is outside the groove");
+    expect_error([&] { (void)cms.raceway_map(0.0, 1.5e-3); },
+                 "raceway axial position z = 0.0015 m is outside the groove");
 }
 
 TEST(Cms, HarmonicEnergyLabelsTheFlexuralModes) {
     const CmsRing& cms = model().cms;
     const CmsBlock& b = cms.block(2, FourierType::sin);
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(cms.stiffness().block(b.offset, b.offset, b.size, b.size),
-                                                                  cms.mass().block(b.offset, b.offset, b.size, b.size));
-    for (int k = 0; k < 2; ++k) { // lowest two n = 2 modes: in-plane, then out-of-plane flexure (5.3, 10.0 kHz)
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
+        cms.stiffness().block(b.offset, b.offset, b.size, b.size),
+        cms.mass().block(b.offset, b.offset, b.size, b.size));
+    for (int k = 0; k < 2;
+         ++k) { // lowest two n = 2 modes: in-plane, then out-of-plane flexure (5.3, 10.0 kHz)
         Eigen::VectorXd q = Eigen::VectorXd::Zero(cms.size());
         q.segment(b.offset, b.size) = es.eigenvectors().col(k);
         const auto e = cms.harmonic_energy(q);
@@ -378,7 +416,8 @@ TEST(Cms, FixedInterfaceModesBelowCutOffAreKept) {
     const CmsRing cms(md.fe, md.section, o);
     for (int n = 0; n <= 2; ++n) {
         const Eigen::VectorXd& f = cms.fixed_interface_frequencies_hz(n);
-        for (Eigen::Index i = 0; i < f.size(); ++i) EXPECT_LT(f(i), 70e3);
+        for (Eigen::Index i = 0; i < f.size(); ++i)
+            EXPECT_LT(f(i), 70e3);
         // The next fixed-interface mode lies above the cut-off: ask for one more and compare.
         CmsOptions more = o;
         more.f_cut_hz = 0.0;

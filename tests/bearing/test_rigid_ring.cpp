@@ -4,15 +4,16 @@
 #include "bearing_sim/rigid_ring.hpp"
 #include "common/contact_law.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 using namespace bearing;
 
 namespace {
-BearingConfig reference() { return load_bearing_config(std::string(EHLB_SOURCE_DIR) + "/configs/6202.toml"); }
+BearingConfig reference() {
+    return load_bearing_config(std::string(EHLB_SOURCE_DIR) + "/configs/6202.toml");
+}
 } // namespace
 
 TEST(Kinematics, SumVelocityFromSurfaceSpeeds) {

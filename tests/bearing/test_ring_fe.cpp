@@ -6,9 +6,8 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <string>
 
@@ -33,14 +32,16 @@ void expect_error(F&& f, const std::string& needle) {
 /// Mass fraction of the z component of a harmonic vector.
 double z_fraction(const Eigen::SparseMatrix<double>& M, const Eigen::VectorXd& u) {
     Eigen::VectorXd uz = Eigen::VectorXd::Zero(u.size());
-    for (Eigen::Index i = 2; i < u.size(); i += 3) uz(i) = u(i);
+    for (Eigen::Index i = 2; i < u.size(); i += 3)
+        uz(i) = u(i);
     return uz.dot(M * uz) / u.dot(M * u);
 }
 
 /// Saint-Venant torsion constant of a rectangle a x b, a >= b (series solution) [m^4].
 double torsion_constant(double a, double b) {
     double s = 0.0;
-    for (int n = 1; n < 200; n += 2) s += std::tanh(n * pi * a / (2.0 * b)) / std::pow(n, 5);
+    for (int n = 1; n < 200; n += 2)
+        s += std::tanh(n * pi * a / (2.0 * b)) / std::pow(n, 5);
     return a * b * b * b / 3.0 * (1.0 - 192.0 / std::pow(pi, 5) * (b / a) * s);
 }
 
@@ -53,7 +54,8 @@ TEST(RingSection, Reference6202DerivedGeometry) {
     EXPECT_NEAR(s.groove_depth(), 0.5 * (30.958e-3 - 30.4e-3), 1e-12);
     // z0 = sqrt(r_g^2 - (R_s - r_c)^2)
     const double rc = s.groove_bottom_radius() - s.groove_radius;
-    EXPECT_NEAR(s.groove_half_width(), std::sqrt(std::pow(s.groove_radius, 2) - std::pow(15.2e-3 - rc, 2)), 1e-15);
+    EXPECT_NEAR(s.groove_half_width(), std::sqrt(std::pow(s.groove_radius, 2) - std::pow(15.2e-3 - rc, 2)),
+                1e-15);
     EXPECT_NEAR(s.raceway_radius(0.0), s.groove_bottom_radius(), 1e-15);
     EXPECT_NEAR(s.raceway_radius(s.groove_half_width()), s.shoulder_radius(), 1e-12);
     // Contact angle 15 deg: the point lies on the arc, the normal points at the centre of curvature.
@@ -88,8 +90,11 @@ TEST(RingSection, ImpossibleGeometryIsRejectedWithTheQuantity) {
     MeshOptions mo;
     mo.radial_elements = 0;
     expect_error([&] { mesh_ring_section(ok, mo); }, "radial_elements = 0");
-    expect_error([] { RingFe(mesh_rectangular_section(0.01, 0.012, 0, 0.002, 1, 1), RingMaterial{206e9, 0.5, 7800}); },
-                 "poisson_ratio = 0.5");
+    expect_error(
+        [] {
+            RingFe(mesh_rectangular_section(0.01, 0.012, 0, 0.002, 1, 1), RingMaterial{206e9, 0.5, 7800});
+        },
+        "poisson_ratio = 0.5");
 }
 
 TEST(RingMesh, RacewayIsAMeshBoundaryWithNodesOnTheArc) {
@@ -107,11 +112,13 @@ TEST(RingMesh, RacewayIsAMeshBoundaryWithNodesOnTheArc) {
             EXPECT_GT(p.y(), m.nodes[m.raceway_nodes[i - 1]].y());
         }
     }
-    for (int node : m.outer_nodes) EXPECT_NEAR(m.nodes[node].x(), s.outer_radius(), 1e-15);
+    for (int node : m.outer_nodes)
+        EXPECT_NEAR(m.nodes[node].x(), s.outer_radius(), 1e-15);
     // Area by Gauss integration of the isoparametric mesh (quadratic edges approximate the arc).
     const RingFe fe(m, steel);
     EXPECT_NEAR(fe.area() / s.area(), 1.0, 1e-6);
-    EXPECT_NEAR(fe.mass(), 2.0 * pi * steel.density * fe.area() * 0.5 * (s.outer_radius() + s.shoulder_radius()),
+    EXPECT_NEAR(fe.mass(),
+                2.0 * pi * steel.density * fe.area() * 0.5 * (s.outer_radius() + s.shoulder_radius()),
                 0.01 * fe.mass());
 }
 
@@ -139,11 +146,13 @@ TEST(RingFe, RigidBodyModesAtNumericalZeroDense) {
     const RingFe fe(mesh_ring_section(RingSection::reference_6202(), {1, 2, 2, 1.0}), steel);
     for (int n = 0; n <= 2; ++n) {
         const HarmonicMatrices m = fe.matrices(n);
-        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(m.stiffness), Eigen::MatrixXd(m.mass));
+        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(m.stiffness),
+                                                                     Eigen::MatrixXd(m.mass));
         const Eigen::VectorXd& l = es.eigenvalues();
         const double l_ref = std::pow(2.0 * pi * 1000.0, 2); // 1 kHz
         int zeros = 0;
-        for (Eigen::Index i = 0; i < l.size(); ++i) zeros += std::abs(l(i)) < 1e-6 * l_ref;
+        for (Eigen::Index i = 0; i < l.size(); ++i)
+            zeros += std::abs(l(i)) < 1e-6 * l_ref;
         EXPECT_EQ(zeros, n <= 1 ? 2 : 0) << "n = " << n;
         EXPECT_GT(l(n <= 1 ? 2 : 0), l_ref) << "first elastic mode of n = " << n << " below 1 kHz";
         // The sparse subspace solver agrees with the dense one.
@@ -163,13 +172,16 @@ TEST(RingFe, SlenderRingAgainstThinRingTheory) {
     const double R = 0.05, h = 2e-3, b = 3e-3;
     const RingFe fe(mesh_rectangular_section(R - 0.5 * h, R + 0.5 * h, -0.5 * b, 0.5 * b, 2, 2), steel);
     const double E = steel.youngs_modulus, G = E / (2.0 * (1.0 + steel.poisson_ratio)), rho = steel.density;
-    const double A = b * h, I_in = b * h * h * h / 12.0, I_out = h * b * b * b / 12.0, J = torsion_constant(b, h);
+    const double A = b * h, I_in = b * h * h * h / 12.0, I_out = h * b * b * b / 12.0,
+                 J = torsion_constant(b, h);
     for (int n = 2; n <= 3; ++n) {
         const double nn = n * n;
         // Hoppe (in-plane flexure) and the flexural-torsional out-of-plane ring formula (Blevins).
-        const double f_in = std::sqrt(E * I_in * nn * (nn - 1) * (nn - 1) / (rho * A * std::pow(R, 4) * (nn + 1))) / (2 * pi);
+        const double f_in =
+            std::sqrt(E * I_in * nn * (nn - 1) * (nn - 1) / (rho * A * std::pow(R, 4) * (nn + 1))) / (2 * pi);
         const double f_out = std::sqrt(E * I_out * nn * (nn - 1) * (nn - 1) /
-                                       (rho * A * std::pow(R, 4) * (nn + E * I_out / (G * J)))) / (2 * pi);
+                                       (rho * A * std::pow(R, 4) * (nn + E * I_out / (G * J)))) /
+                             (2 * pi);
         const ModeSet ms = fe.free_modes(n, 2);
         const HarmonicMatrices m = fe.matrices(n);
         const Eigen::VectorXd f = ms.frequencies_hz();
@@ -178,16 +190,21 @@ TEST(RingFe, SlenderRingAgainstThinRingTheory) {
         const int i_in = 1 - i_out;
         EXPECT_LT(z_fraction(m.mass, ms.shapes.col(i_in)), 0.05);
         EXPECT_GT(z_fraction(m.mass, ms.shapes.col(i_out)), 0.5);
-        EXPECT_NEAR(f(i_in) / f_in, 1.0, 0.02) << "in-plane n = " << n << ": FE " << f(i_in) << " Hz, Hoppe " << f_in;
-        EXPECT_NEAR(f(i_out) / f_out, 1.0, 0.02) << "out-of-plane n = " << n << ": FE " << f(i_out) << " Hz, theory " << f_out;
-        std::printf("thin ring n=%d in-plane FE %.2f Hz theory %.2f Hz (%+.3f %%), out-of-plane FE %.2f Hz theory %.2f Hz (%+.3f %%)\n",
-                    n, f(i_in), f_in, 100 * (f(i_in) / f_in - 1), f(i_out), f_out, 100 * (f(i_out) / f_out - 1));
+        EXPECT_NEAR(f(i_in) / f_in, 1.0, 0.02)
+            << "in-plane n = " << n << ": FE " << f(i_in) << " Hz, Hoppe " << f_in;
+        EXPECT_NEAR(f(i_out) / f_out, 1.0, 0.02)
+            << "out-of-plane n = " << n << ": FE " << f(i_out) << " Hz, theory " << f_out;
+        std::printf("thin ring n=%d in-plane FE %.2f Hz theory %.2f Hz (%+.3f %%), out-of-plane FE %.2f Hz "
+                    "theory %.2f Hz (%+.3f %%)\n",
+                    n, f(i_in), f_in, 100 * (f(i_in) / f_in - 1), f(i_out), f_out,
+                    100 * (f(i_out) / f_out - 1));
     }
     // n = 0: the breathing (extensional) mode, omega = sqrt(E / rho) / R.
     const ModeSet m0 = fe.free_modes(0, 6);
     const double f_breath = std::sqrt(E / rho) / R / (2 * pi);
     double best = 1e9;
-    for (int i = 2; i < 6; ++i) best = std::min(best, std::abs(m0.frequencies_hz()(i) / f_breath - 1.0));
+    for (int i = 2; i < 6; ++i)
+        best = std::min(best, std::abs(m0.frequencies_hz()(i) / f_breath - 1.0));
     EXPECT_LT(best, 0.005) << "no n = 0 mode near the breathing frequency " << f_breath << " Hz";
 }
 

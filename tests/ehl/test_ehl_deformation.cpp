@@ -1,13 +1,11 @@
 // Deformation integral (eq 3): analytic cell integral, FFT convolution, Hertz limit.
+#include "common/elliptic.hpp"
 #include "ehl_tables/deformation.hpp"
 #include "ehl_tables/grid.hpp"
 
-#include "common/elliptic.hpp"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 
@@ -22,7 +20,8 @@ double polar_corner_integral(double a, double b) {
     auto simpson = [](auto f, double lo, double hi, int n) {
         const double h = (hi - lo) / n;
         double s = f(lo) + f(hi);
-        for (int k = 1; k < n; ++k) s += (k % 2 ? 4.0 : 2.0) * f(lo + k * h);
+        for (int k = 1; k < n; ++k)
+            s += (k % 2 ? 4.0 : 2.0) * f(lo + k * h);
         return s * h / 3.0;
     };
     return simpson([&](double t) { return a / std::cos(t); }, 0.0, t0, 2000) +
@@ -32,10 +31,12 @@ double polar_corner_integral(double a, double b) {
 /// Tensor Gauss-Legendre (order 8 per panel, panels x panels) of the kernel over a rectangle that does
 /// not contain the singularity.
 double gauss_rectangle(double kappa, double x1, double x2, double y1, double y2, int panels) {
-    static const double xg[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-                                 0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-    static const double wg[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
-                                 0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+    static const double xg[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                                 -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                                 0.7966664774136267,  0.9602898564975363};
+    static const double wg[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                 0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                 0.2223810344533745, 0.1012285362903763};
     double s = 0.0;
     const double hx = (x2 - x1) / panels, hy = (y2 - y1) / panels;
     for (int px = 0; px < panels; ++px)
@@ -54,7 +55,8 @@ double gauss_rectangle(double kappa, double x1, double x2, double y1, double y2,
 TEST(EhlDeformation, SquareSelfCellClosedForm) {
     // int over [-s, s]^2 of 1/r = 8 s ln(1 + sqrt 2)
     for (double s : {0.01, 0.3, 2.0})
-        EXPECT_NEAR(kernel_rectangle_integral(1.0, -s, s, -s, s), 8.0 * s * std::log(1.0 + std::sqrt(2.0)), 1e-13 * s);
+        EXPECT_NEAR(kernel_rectangle_integral(1.0, -s, s, -s, s), 8.0 * s * std::log(1.0 + std::sqrt(2.0)),
+                    1e-13 * s);
 }
 
 TEST(EhlDeformation, SingularCellMatchesPolarQuadrature) {
@@ -62,7 +64,8 @@ TEST(EhlDeformation, SingularCellMatchesPolarQuadrature) {
     const double kappa = 0.2, x1 = -0.3, x2 = 0.5, y1 = -0.2, y2 = 0.7;
     double ref = 0.0;
     for (double xa : {-x1, x2})
-        for (double yb : {-y1, y2}) ref += polar_corner_integral(kappa * xa, yb) / kappa;
+        for (double yb : {-y1, y2})
+            ref += polar_corner_integral(kappa * xa, yb) / kappa;
     EXPECT_NEAR(kernel_rectangle_integral(kappa, x1, x2, y1, y2), ref, 1e-9 * ref);
 }
 
@@ -86,7 +89,8 @@ TEST(EhlDeformation, CoefficientsAreEvenAndScaled) {
     EXPECT_DOUBLE_EQ(d.coefficient(2, 1), d.coefficient(-2, 1));
     EXPECT_DOUBLE_EQ(d.coefficient(2, 1), d.coefficient(2, -1));
     EXPECT_NEAR(d.coefficient(0, 0),
-                scale * kernel_rectangle_integral(kappa, -0.5 * g.hx, 0.5 * g.hx, -0.5 * g.hy, 0.5 * g.hy), 1e-15);
+                scale * kernel_rectangle_integral(kappa, -0.5 * g.hx, 0.5 * g.hx, -0.5 * g.hy, 0.5 * g.hy),
+                1e-15);
 }
 
 TEST(EhlDeformation, FftMatchesDirectSummation) {
@@ -97,7 +101,8 @@ TEST(EhlDeformation, FftMatchesDirectSummation) {
         std::uniform_real_distribution<double> u(0.0, 1.0);
         Field P = Field::Zero(g.ny, g.nx);
         for (int j = 1; j < g.ny - 1; ++j)
-            for (int i = 1; i < g.nx - 1; ++i) P(j, i) = u(rng);
+            for (int i = 1; i < g.nx - 1; ++i)
+                P(j, i) = u(rng);
         Field a(g.ny, g.nx), b(g.ny, g.nx);
         d.apply(P.data(), a.data());
         d.apply_direct(P.data(), b.data());
@@ -132,7 +137,8 @@ TEST(EhlDeformation, HertzPressureGivesFlatFilmSecondOrder) {
             for (int j = 0; j < n; ++j)
                 for (int i = 0; i < n; ++i) {
                     const double x = g.x(i), y = g.y(j);
-                    if (x * x + y * y < 0.25) e = std::max(e, std::fabs(-1.0 + cx * x * x + cy * y * y + Dm(j, i)));
+                    if (x * x + y * y < 0.25)
+                        e = std::max(e, std::fabs(-1.0 + cx * x * x + cy * y * y + Dm(j, i)));
                 }
             err[k++] = e;
         }

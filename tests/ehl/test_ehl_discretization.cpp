@@ -1,16 +1,13 @@
 // Discretization (eqs 1, 3, 4) on tiny grids: hand-checkable operator values, load integral, band solver.
+#include "common/elliptic.hpp"
+#include "common/moes.hpp"
 #include "ehl_tables/discretization.hpp"
 #include "ehl_tables/multigrid.hpp"
 #include "ehl_tables/relaxation.hpp"
 
-#include "common/elliptic.hpp"
-#include "common/moes.hpp"
-
 #include <Eigen/LU>
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <random>
 
@@ -57,16 +54,19 @@ TEST(EhlDiscretization, OperatorExactForQuadratics) {
     for (int j = 1; j < g.ny - 1; ++j)
         for (int i = 2; i < g.nx - 1; ++i) {
             const double x = g.x(i);
-            EXPECT_NEAR(reynolds_operator(lv, phys, i, j), eps0 * (2 + 6 * kappa * kappa) - (2 * a * x + b), 1e-12);
+            EXPECT_NEAR(reynolds_operator(lv, phys, i, j), eps0 * (2 + 6 * kappa * kappa) - (2 * a * x + b),
+                        1e-12);
         }
     // i = 1: first-order upwind, exact for linear q
     for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i) lv.H(j, i) = b * g.x(i);
+        for (int i = 0; i < g.nx; ++i)
+            lv.H(j, i) = b * g.x(i);
     EXPECT_NEAR(reynolds_operator(lv, phys, 1, 4), eps0 * (2 + 6 * kappa * kappa) - b, 1e-12);
     // squeeze hook: subtracts squeeze_coef rho H + squeeze_src
     lv.squeeze_coef = 2.0;
     lv.squeeze_src = Field::Constant(g.ny, g.nx, 0.25);
-    EXPECT_NEAR(reynolds_operator(lv, phys, 1, 4), eps0 * (2 + 6 * kappa * kappa) - b - 2.0 * b * g.x(1) - 0.25, 1e-12);
+    EXPECT_NEAR(reynolds_operator(lv, phys, 1, 4),
+                eps0 * (2 + 6 * kappa * kappa) - b - 2.0 * b * g.x(1) - 0.25, 1e-12);
 }
 
 TEST(EhlDiscretization, LoadIntegralOfHertzIsOne) {
@@ -95,7 +95,8 @@ TEST(EhlDiscretization, FilmUsesDeltaGeometryAndDeformation) {
     compute_film(lv);
     const int i = 6, j = 3;
     const double x = lv.g.x(i), y = lv.g.y(j);
-    EXPECT_NEAR(lv.H(j, i), -0.25 + phys.cx * x * x + phys.cy * y * y + lv.def.coefficient(i - 4, j - 4), 1e-14);
+    EXPECT_NEAR(lv.H(j, i), -0.25 + phys.cx * x * x + phys.cy * y * y + lv.def.coefficient(i - 4, j - 4),
+                1e-14);
 }
 
 TEST(EhlDiscretization, BandSolverMatchesDenseWithPivoting) {
@@ -116,14 +117,16 @@ TEST(EhlDiscretization, BandSolverMatchesDenseWithPivoting) {
     }
     ASSERT_TRUE(solve_band(band.data(), rhs.data(), m));
     const Eigen::VectorXd x = A.fullPivLu().solve(b);
-    for (int r = 0; r < m; ++r) EXPECT_NEAR(rhs[r], x(r), 1e-10 * (1 + std::fabs(x(r))));
+    for (int r = 0; r < m; ++r)
+        EXPECT_NEAR(rhs[r], x(r), 1e-10 * (1 + std::fabs(x(r))));
 }
 
 TEST(EhlDiscretization, TransfersPreserveSmoothFields) {
     const Grid f = make_grid(Domain{-2.0, 2.0, 2.0}, 17), c = coarsen(f);
     Field cf(c.ny, c.nx), ff(f.ny, f.nx), back(c.ny, c.nx);
     for (int j = 0; j < c.ny; ++j)
-        for (int i = 0; i < c.nx; ++i) cf(j, i) = std::pow(c.x(i), 3) - c.x(i) * c.y(j) * c.y(j);
+        for (int i = 0; i < c.nx; ++i)
+            cf(j, i) = std::pow(c.x(i), 3) - c.x(i) * c.y(j) * c.y(j);
     interpolate_cubic(cf, ff);
     for (int j = 0; j < f.ny; ++j)
         for (int i = 0; i < f.nx; ++i)
@@ -134,7 +137,8 @@ TEST(EhlDiscretization, TransfersPreserveSmoothFields) {
     EXPECT_LT((back - cf).abs().maxCoeff(), 1e-14);
     Field lin(f.ny, f.nx);
     for (int j = 0; j < f.ny; ++j)
-        for (int i = 0; i < f.nx; ++i) lin(j, i) = 2 * f.x(i) - f.y(j);
+        for (int i = 0; i < f.nx; ++i)
+            lin(j, i) = 2 * f.x(i) - f.y(j);
     restrict_full_weighting(lin, back);
     EXPECT_NEAR(back(3, 5), 2 * c.x(5) - c.y(3), 1e-14);
 }

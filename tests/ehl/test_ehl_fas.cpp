@@ -1,12 +1,10 @@
 // FAS cycle building block (fas_cycle.hpp) and the transient hooks of the discretization.
+#include "common/moes.hpp"
 #include "ehl_tables/fas_cycle.hpp"
 #include "ehl_tables/steady_solver.hpp"
 
-#include "common/moes.hpp"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace ehl;
 
@@ -21,8 +19,8 @@ TEST(EhlFas, SqueezeHookKeepsSteadyStateFixed) {
     const SteadySolution s = solve_steady(p);
     ASSERT_TRUE(s.converged) << s.reason;
     const double abar = common::alpha_bar(p.M, p.L, p.kappa);
-    const Physics phys =
-        make_physics(p.M, p.kappa, common::scale_with_closure(p.viscosity, p.density, abar, p.alpha_ref, p.z, p.p0));
+    const Physics phys = make_physics(
+        p.M, p.kappa, common::scale_with_closure(p.viscosity, p.density, abar, p.alpha_ref, p.z, p.p0));
     CycleParams cp;
     cp.coarse_grid = s.coarse_grid;
     FasSolver fs(cp, phys, make_grid(s.domain, p.grid));
@@ -58,8 +56,8 @@ TEST(EhlFas, SqueezeHookChangesTheSolution) {
     const SteadySolution s = solve_steady(p);
     ASSERT_TRUE(s.converged);
     const double abar = common::alpha_bar(p.M, p.L, p.kappa);
-    const Physics phys =
-        make_physics(p.M, p.kappa, common::scale_with_closure(p.viscosity, p.density, abar, p.alpha_ref, p.z, p.p0));
+    const Physics phys = make_physics(
+        p.M, p.kappa, common::scale_with_closure(p.viscosity, p.density, abar, p.alpha_ref, p.z, p.p0));
     CycleParams cp;
     cp.coarse_grid = s.coarse_grid;
     FasSolver fs(cp, phys, make_grid(s.domain, p.grid));
@@ -70,6 +68,7 @@ TEST(EhlFas, SqueezeHookChangesTheSolution) {
     const double dT = 0.05, dH = 0.005;
     t.squeeze_coef = 1.5 / dT;
     t.squeeze_src = -(2.0 - 0.5) / dT * (t.rho * (t.H + dH));
-    for (int c = 0; c < 4; ++c) fs.cycle(fs.ntop()); // Delta fixed: no delta_update
+    for (int c = 0; c < 4; ++c)
+        fs.cycle(fs.ntop()); // Delta fixed: no delta_update
     EXPECT_GT(load_integral(t), 1.0 + 1e-3);
 }

@@ -1,13 +1,11 @@
+#include "common/error.hpp"
 #include "ehl_tables/sweep_config.hpp"
 #include "ehl_tables/sweep_journal.hpp"
 #include "ehl_tables/sweep_runner.hpp"
 
-#include "common/error.hpp"
-
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 
 using namespace ehl;
 namespace fs = std::filesystem;
@@ -33,18 +31,23 @@ fs::path fresh(const std::string& name) {
 } // namespace
 
 TEST(SweepConfig, AxesAndErrors) {
-    const SweepConfig c = parse_sweep_config("[axes]\nM_min = 5.0\nM_max = 2e4\nM_count = 31\nL = [0, 10]\nkappa = [0.05, 0.22, 1]\n", "s");
+    const SweepConfig c = parse_sweep_config(
+        "[axes]\nM_min = 5.0\nM_max = 2e4\nM_count = 31\nL = [0, 10]\nkappa = [0.05, 0.22, 1]\n", "s");
     ASSERT_EQ(c.M.size(), 31u);
     EXPECT_DOUBLE_EQ(c.M.front(), 5.0);
     EXPECT_DOUBLE_EQ(c.M.back(), 2e4);
     EXPECT_NEAR(c.M[1] / c.M[0], std::pow(4000.0, 1.0 / 30.0), 1e-12);
     EXPECT_EQ(c.cases(), 31u * 2u * 3u);
     EXPECT_EQ(c.solver.grid, 129);
-    EXPECT_NE(error_of("[axes]\nM = [1, 2]\nM_count = 3\nL = [1]\nkappa = [1]\n").find("axes.M_count"), std::string::npos);
+    EXPECT_NE(error_of("[axes]\nM = [1, 2]\nM_count = 3\nL = [1]\nkappa = [1]\n").find("axes.M_count"),
+              std::string::npos);
     EXPECT_NE(error_of("[axes]\nL = [1, 1]\nkappa = [1]\n").find("strictly increasing"), std::string::npos);
     EXPECT_NE(error_of("[axes]\nL = [1]\nkappa = [1.2]\n").find("axes.kappa"), std::string::npos);
-    EXPECT_NE(error_of("[axes]\nL = [1]\nkappa = [1]\n[solver]\ngrid = 100\n").find("2^k + 1"), std::string::npos);
-    EXPECT_NE(error_of("[axes]\nL = [1]\nkappa = [1]\n[solver]\ngird = 65\n").find("unknown key 'solver.gird'"), std::string::npos);
+    EXPECT_NE(error_of("[axes]\nL = [1]\nkappa = [1]\n[solver]\ngrid = 100\n").find("2^k + 1"),
+              std::string::npos);
+    EXPECT_NE(
+        error_of("[axes]\nL = [1]\nkappa = [1]\n[solver]\ngird = 65\n").find("unknown key 'solver.gird'"),
+        std::string::npos);
     EXPECT_NE(error_of("[axes]\nkappa = [1]\n").find("missing required key 'axes.L'"), std::string::npos);
     EXPECT_NE(error_of("[axes]\nL = [nan]\nkappa = [1]\n").find("axes.L"), std::string::npos);
 }

@@ -2,9 +2,8 @@
 // (first byte even) or an ehl_tables sweep config (odd). Only common::Error may escape the parsers; any
 // other exception, crash or sanitizer report is a bug.
 #include "bearing_sim/bearing_config.hpp"
-#include "ehl_tables/sweep_config.hpp"
-
 #include "common/error.hpp"
+#include "ehl_tables/sweep_config.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -5,12 +5,11 @@
 #include "common/error.hpp"
 #include "common/table_contact_law.hpp"
 
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <unistd.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const std::string path = "/dev/shm/ehlb_fuzz_table_" + std::to_string(::getpid()) + ".h5";
