@@ -185,7 +185,13 @@ nlohmann::json static_json(const BearingModel& model, const StaticResult& s) {
                               {"load_inner_N", b.inner.force},
                               {"load_outer_N", b.outer.force},
                               {"approach_inner_m", b.inner.approach},
-                              {"approach_outer_m", b.outer.approach}});
+                              {"approach_outer_m", b.outer.approach},
+                              {"damping_inner_Ns_per_m", b.inner.damping},
+                              {"damping_outer_Ns_per_m", b.outer.damping},
+                              {"flags_inner", b.inner.flags},
+                              {"flags_outer", b.outer.flags}});
+    const ContactNotes notes = contact_notes(s.balls);
+    j["contact_notes"] = {{"inner", notes.inner}, {"outer", notes.outer}};
     return j;
 }
 
@@ -220,6 +226,9 @@ void print_static(std::ostream& os, const StaticResult& s) {
        << " N): axial stiffness " << s.axial_stiffness << " N/m, mean axial ring displacement "
        << s.axial_displacement << " m\n"
        << t.pretty();
+    const ContactNotes notes = contact_notes(s.balls);
+    if (!notes.inner.empty()) os << "inner contacts: " << notes.inner << "\n";
+    if (!notes.outer.empty()) os << "outer contacts: " << notes.outer << "\n";
 }
 
 void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool ring_only) {

@@ -1,5 +1,6 @@
 #include "bearing_sim/results_io.hpp"
 
+#include "common/contact_law.hpp"
 #include "common/error.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/output.hpp"
@@ -45,11 +46,21 @@ void write_effective_config(const fs::path& dir, const BearingConfig& cfg, const
                               "# " + provenance(cfg, command) + "\n" + cfg.effective_toml);
 }
 
+ContactNotes contact_notes(const std::vector<BallEval>& balls) {
+    unsigned fi = 0, fo = 0;
+    for (const BallEval& b : balls) {
+        fi |= b.inner.flags;
+        fo |= b.outer.flags;
+    }
+    return {common::describe_contact_flags(fi), common::describe_contact_flags(fo)};
+}
+
 void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingModel& model,
                   const StaticResult& s) {
     common::Table t({"ball", "theta_deg", "alpha_inner_deg", "alpha_outer_deg", "Q_inner_N", "Q_outer_N",
                      "approach_inner_m", "approach_outer_m", "k_inner_N_per_m", "k_outer_N_per_m",
-                     "u_s_m_per_s", "M_inner", "L_inner", "M_outer", "L_outer"});
+                     "u_s_m_per_s", "M_inner", "L_inner", "M_outer", "L_outer", "c_inner_Ns_per_m",
+                     "c_outer_Ns_per_m", "flags_inner", "flags_outer"});
     std::vector<double> ai, ao, fi, fo, di, dout, th;
     for (std::size_t i = 0; i < s.balls.size(); ++i) {
         const BallEval& b = s.balls[i];
@@ -68,7 +79,11 @@ void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingMo
             .add(b.inner.M)
             .add(b.inner.L)
             .add(b.outer.M)
-            .add(b.outer.L);
+            .add(b.outer.L)
+            .add(b.inner.damping)
+            .add(b.outer.damping)
+            .add(static_cast<double>(b.inner.flags))
+            .add(static_cast<double>(b.outer.flags));
         th.push_back(b.theta);
         ai.push_back(b.inner.angle);
         ao.push_back(b.outer.angle);
@@ -80,7 +95,11 @@ void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingMo
     const std::string header = provenance(cfg, "static") + "\nring: " + model.ring().description() +
                                "\nspeed " + common::format_value(model.speed_rpm()) +
                                " rpm, axial stiffness " + common::format_value(s.axial_stiffness) + " N/m";
-    common::write_text_atomic(dir / "static.csv", t.csv(header));
+    const ContactNotes notes = contact_notes(s.balls);
+    const std::string flag_note =
+        "\nflags (common::ContactFlag bits): inner: " + (notes.inner.empty() ? "none" : notes.inner) +
+        "; outer: " + (notes.outer.empty() ? "none" : notes.outer);
+    common::write_text_atomic(dir / "static.csv", t.csv(header + flag_note));
 
     const std::vector<double> x(s.x.data(), s.x.data() + s.x.size());
     for (const std::vector<double>* v :
@@ -114,6 +133,8 @@ void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingMo
         f.set_attribute("/", "ring_model", model.ring().description());
         f.set_attribute("/", "newton_iterations", static_cast<std::int64_t>(s.iterations));
         f.set_attribute("/", "residual_N", s.residual);
+        f.set_attribute("/", "contact_notes_inner", notes.inner);
+        f.set_attribute("/", "contact_notes_outer", notes.outer);
     }
     tmp.commit();
 }

@@ -12,6 +12,13 @@ namespace bearing {
 /// Provenance line "bearing_sim <command> | version | commit | config".
 std::string provenance(const BearingConfig& cfg, const std::string& command);
 
+/// How the contact laws obtained their values over all balls: the described union of the flags of the
+/// inner and of the outer contacts ("" where none is set; see common::describe_contact_flags).
+struct ContactNotes {
+    std::string inner, outer;
+};
+ContactNotes contact_notes(const std::vector<BallEval>& balls);
+
 /// static.csv (per ball) and static.h5 (state, per-ball datasets, summary attributes).
 void write_static(const std::filesystem::path& dir, const BearingConfig& cfg, const BearingModel& model,
                   const StaticResult& s);

@@ -175,6 +175,9 @@ void write_outputs(const fs::path& dir, const BearingConfig& cfg, const Transien
         h.set_attribute("/", "effective_config", cfg.effective_toml);
         h.set_attribute("/", "contact_model", to_string(cfg.contact.model));
         h.set_attribute("/", "contact_damping", to_string(cfg.contact.damping));
+        const ContactNotes notes = contact_notes(r.statics.balls);
+        h.set_attribute("/", "contact_notes_inner", notes.inner);
+        h.set_attribute("/", "contact_notes_outer", notes.outer);
         h.set_attribute("/", "speed_rpm", cfg.operating.shaft_speed_rpm);
         h.set_attribute("/", "axial_load_N", cfg.operating.axial_load);
         h.set_attribute("/", "excitation", site_text(ts));
@@ -313,6 +316,9 @@ int run_transient_command(const std::string& config, const std::vector<std::stri
         << "amplitude: largest ball excursion " << r.max_ball_excursion
         << " m, largest relative contact approach "
         << "change " << r.max_approach_change << " (small-amplitude analysis: keep it << 1)\n";
+    const ContactNotes notes = contact_notes(r.statics.balls);
+    if (!notes.inner.empty()) log << "inner contacts at the static state: " << notes.inner << "\n";
+    if (!notes.outer.empty()) log << "outer contacts at the static state: " << notes.outer << "\n";
     if (json) {
         nlohmann::json j;
         j["command"] = "transient";
@@ -322,6 +328,7 @@ int run_transient_command(const std::string& config, const std::vector<std::stri
         j["speed_rpm"] = cfg.operating.shaft_speed_rpm;
         j["axial_load_N"] = cfg.operating.axial_load;
         j["contact_damping"] = to_string(cfg.contact.damping);
+        j["contact_notes"] = {{"inner", notes.inner}, {"outer", notes.outer}};
         j["excitation"] = site_text(ts);
         j["frf_resolution_hz"] = r.frf.resolution_hz;
         j["frf_averages"] = r.frf.averages;

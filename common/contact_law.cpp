@@ -5,8 +5,26 @@
 #include "common/moes.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace common {
+
+std::string describe_contact_flags(unsigned flags) {
+    static const std::pair<unsigned, const char*> phrases[] = {
+        {contact_flag_M_below_fit, "M below the fitted/tabulated range: power law continued"},
+        {contact_flag_M_above_fit, "M above the fitted/tabulated range: power-law tail towards Hertz"},
+        {contact_flag_damping_noncircular, "damping from eq 11 (a kappa = 1 fit) at kappa < 1"},
+        {contact_flag_dry_no_speed, "u_s = 0: dry Hertz"},
+        {contact_flag_damping_fallback, "damping from eq 11: no valid table value"},
+        {contact_flag_table_gap, "Delta_inf: a failed table case bridged"},
+        {contact_flag_damping_tail, "table damping beyond its M range: power-law tail"},
+        {contact_flag_damping_gap, "table damping: a failed case bridged"},
+    };
+    std::string out;
+    for (const auto& [bit, text] : phrases)
+        if (flags & bit) out += (out.empty() ? "" : "; ") + std::string(text);
+    return out;
+}
 
 ContactResponse DryHertzLaw::evaluate(double delta, double delta_rate, double u_s) const {
     require_finite("approach", delta, "m");

@@ -18,8 +18,14 @@ enum ContactFlag : unsigned {
     contact_flag_M_above_fit = 1u << 1,         ///< M > M_max of the fits: power-law tail towards Hertz
     contact_flag_damping_noncircular = 1u << 2, ///< damping fit (kappa = 1 only) applied at kappa < 1
     contact_flag_dry_no_speed = 1u << 3,        ///< u_s = 0: the EHL law reduces to dry Hertz
-    contact_flag_table_gap = 1u << 5, ///< a single failed table case was bridged by its neighbours in M
+    contact_flag_damping_fallback = 1u << 4,    ///< damping from eq 11: the table has no valid value here
+    contact_flag_table_gap = 1u << 5,    ///< a single failed table case was bridged by its neighbours in M
+    contact_flag_damping_tail = 1u << 6, ///< table damping: M outside its M range, power-law tail C = r M^s
+    contact_flag_damping_gap = 1u << 7,  ///< table damping: a single failed case bridged by its neighbours
 };
+
+/// One phrase per set bit of a ContactFlag combination, joined by "; " ("" for none).
+std::string describe_contact_flags(unsigned flags);
 
 /// Response of a contact at one state.
 struct ContactResponse {

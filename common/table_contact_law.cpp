@@ -62,7 +62,11 @@ ContactResponse TableContactLaw::evaluate(double delta, double delta_rate, doubl
         double C = 0.0;
         const TableField* dfield = damping_ == Damping::table ? source_->damping() : nullptr;
         if (dfield && dfield->covers(s.M, L, kappa)) {
-            C = dfield->evaluate(s.M, L, kappa).value;
+            const TableSample ds = dfield->evaluate(s.M, L, kappa);
+            C = ds.value;
+            if (ds.flags & (contact_flag_M_below_fit | contact_flag_M_above_fit))
+                flags |= contact_flag_damping_tail;
+            if (ds.flags & contact_flag_table_gap) flags |= contact_flag_damping_gap;
         } else {
             C = damping_fit(s.M, L, MRange::power_law).value;
             if (damping_ == Damping::table) flags |= contact_flag_damping_fallback;

@@ -1,7 +1,10 @@
 #pragma once
 /// The EHL contact law driven by a precomputed table (issue 5): the spring of eq 7 / eq 10 with
 /// Delta_inf interpolated from the table instead of the paper's fits, and the damping of each contact
-/// from the table's C (eq 9) where it has valid values, else from eq 11 (flagged).
+/// from the table's C (eq 9) where it has valid values, else from eq 11 (flagged). Beyond the damping jobs'
+/// M range the table's C continues as the power law through its two end cases (the form of eq 11, but
+/// with this contact's kappa), flagged contact_flag_damping_tail; a single failed case between valid ones
+/// is bridged (contact_flag_damping_gap).
 
 #include "common/contact_law.hpp"
 #include "common/ehl_table.hpp"
@@ -30,9 +33,6 @@ private:
     bool has_damping_ = false;
     std::string path_;
 };
-
-/// Flag: damping taken from eq 11 because the table had no valid value there.
-inline constexpr unsigned contact_flag_damping_fallback = 1u << 4;
 
 class TableContactLaw final : public ContactLaw {
 public:

@@ -390,3 +390,91 @@ TEST(TableContactLaw, EllipticalSpringMatchesDirectInversion) {
         }
     }
 }
+
+TEST(TableContactLaw, DampingFromTheTableElseEq11AndSaysWhich) {
+    // Damping section valid only at kappa = 1 for M in [20, 600] (every L), C = 2 x eq 11 so that table
+    // values and the eq 11 fallback are told apart; M = 100 at kappa = 1, L = 5 is a failed case (bridged).
+    const double ep = 2.2637e11;
+    const Lubricant oil{0.1, 1e-8};
+    EhlTable t = fit_table(31);
+    TableDamping d;
+    d.omega = 5.13;
+    d.C.assign(t.size(), 0.0);
+    d.status.assign(t.size(), static_cast<std::int32_t>(table::CaseStatus::max_cycles));
+    d.numerical_error.assign(t.size(), 0.0);
+    d.fit_rms.assign(t.size(), 0.0);
+    const std::size_t ik1 = t.kappa().size() - 1;
+    ASSERT_EQ(t.kappa()[ik1], 1.0);
+    for (std::size_t iL = 0; iL < t.L().size(); ++iL)
+        for (std::size_t iM = 0; iM < t.M().size(); ++iM) {
+            const double M = t.M()[iM];
+            if (M < 20.0 || M > 600.0) continue;
+            const std::size_t i = t.index(ik1, iL, iM);
+            d.C[i] = 2.0 * damping_fit(M, t.L()[iL], MRange::power_law).value;
+            d.status[i] = 0;
+        }
+    std::size_t gap = 0;
+    for (std::size_t iM = 0; iM < t.M().size(); ++iM)
+        if (t.M()[iM] > 80.0 && t.M()[iM] < 130.0) gap = t.index(ik1, 3, iM); // L = 5
+    ASSERT_NE(gap, 0u);
+    d.status[gap] = static_cast<std::int32_t>(table::CaseStatus::flagged);
+    t.damping = d;
+    auto src = std::make_shared<const EhlTableSource>(t);
+    const unsigned damping_bits = contact_flag_damping_fallback | contact_flag_damping_tail |
+                                  contact_flag_damping_gap | contact_flag_damping_noncircular;
+
+    const HertzGeometry gc = hertz_geometry(2.3e-3, 2.3e-3, ep);
+    const TableContactLaw circ(gc, oil, src, TableContactLaw::Damping::table);
+    struct Case {
+        double load, u_s;
+        double M_lo, M_hi; ///< expected M bracket
+        unsigned bits;     ///< expected damping flags
+        double factor;     ///< C / eq 11
+        double tol;        ///< relative
+    };
+    const Case cases[] = {
+        {40.0, 5.0, 150.0, 250.0, 0u, 2.0, 0.01},                         // inside: the table's C
+        {40.0, 0.5, 800.0, 1500.0, contact_flag_damping_tail, 2.0, 0.01}, // beyond M = 600: the table's tail
+    };
+    for (const Case& c : cases) {
+        const double delta = circ.approach_from_load(c.load, c.u_s);
+        const ContactResponse r = circ.evaluate(delta, 0.0, c.u_s);
+        ASSERT_GT(r.M, c.M_lo);
+        ASSERT_LT(r.M, c.M_hi);
+        EXPECT_EQ(r.flags & damping_bits, c.bits) << describe_contact_flags(r.flags);
+        const double C = c.factor * damping_fit(r.M, r.L, MRange::power_law).value;
+        EXPECT_NEAR(r.damping, damping_dimensional(gc, r.force, c.u_s, C), c.tol * r.damping)
+            << r.M << " " << r.L;
+    }
+    // The bridged case: near M = 100 on the L = 5 line.
+    {
+        const MoesParameters unit = moes_parameters(1.0, ep, gc.Rx, oil.eta0, oil.alpha, 1.0);
+        const double u_s = std::pow(5.0 / unit.L, 4.0); // L ~ u_s^(1/4): L = 5
+        const MoesParameters m1 = moes_parameters(1.0, ep, gc.Rx, oil.eta0, oil.alpha, u_s);
+        ASSERT_NEAR(m1.L, 5.0, 1e-9);
+        const double M_gap = t.M()[gap % t.M().size()];
+        const double delta = circ.approach_from_load(M_gap / m1.M, u_s);
+        const ContactResponse r = circ.evaluate(delta, 0.0, u_s);
+        ASSERT_NEAR(r.M, M_gap, 1e-6 * M_gap);
+        EXPECT_EQ(r.flags & damping_bits, contact_flag_damping_gap) << describe_contact_flags(r.flags);
+        const double C = 2.0 * damping_fit(r.M, r.L, MRange::power_law).value;
+        EXPECT_NEAR(r.damping, damping_dimensional(gc, r.force, u_s, C), 0.01 * r.damping);
+    }
+    // Elliptical contact (kappa ~ 0.1): no damping line there, so eq 11, flagged as a fallback.
+    const HertzGeometry ge = hertz_geometry(2.3e-3, 7.7e-2, ep);
+    const TableContactLaw ell(ge, oil, src, TableContactLaw::Damping::table);
+    const ContactResponse r = ell.evaluate(ell.approach_from_load(40.0, 5.0), 0.0, 5.0);
+    EXPECT_EQ(r.flags & damping_bits, contact_flag_damping_fallback | contact_flag_damping_noncircular)
+        << describe_contact_flags(r.flags);
+    EXPECT_NEAR(r.damping,
+                damping_dimensional(ge, r.force, 5.0, damping_fit(r.M, r.L, MRange::power_law).value),
+                1e-9 * r.damping);
+    EXPECT_NE(describe_contact_flags(r.flags).find("no valid table value"), std::string::npos);
+    // Damping::eq11 never consults the table and raises no fallback flag.
+    const TableContactLaw circ11(gc, oil, src, TableContactLaw::Damping::eq11);
+    const ContactResponse r11 = circ11.evaluate(circ11.approach_from_load(40.0, 5.0), 0.0, 5.0);
+    EXPECT_EQ(r11.flags & damping_bits, 0u);
+    EXPECT_NEAR(r11.damping,
+                damping_dimensional(gc, r11.force, 5.0, damping_fit(r11.M, r11.L, MRange::power_law).value),
+                1e-9 * r11.damping);
+}
