@@ -71,6 +71,12 @@ nlohmann::json summary_json(const SolveInputs& in, const SteadySolution& s) {
     j["alpha_ref"] = p.alpha_ref;
     j["z"] = p.z;
     j["p0"] = p.p0;
+    j["max_cycles"] = p.max_cycles;
+    j["tol_residual"] = p.tol_residual;
+    j["tol_force"] = p.tol_force;
+    j["tol_delta"] = p.tol_delta;
+    j["config"] = in.config;
+    j["set"] = in.overrides;
     j["alpha_bar"] = s.alpha_bar;
     j["lambda"] = s.lambda;
     j["p_h"] = s.p_h;
@@ -113,6 +119,10 @@ void write_h5(const std::string& target, const SolveInputs& in, const SteadySolu
         const nlohmann::json j = summary_json(in, s);
         write_json_attributes(f, "/", j);
         f.set_attribute("/", "domain", std::vector<double>{s.domain.x_in, s.domain.x_out, s.domain.y_half});
+        std::string overrides; // the --set overrides, one "key=value" a line (JSON arrays are no attributes)
+        for (const auto& o : in.overrides)
+            overrides += (overrides.empty() ? "" : "\n") + o;
+        f.set_attribute("/", "set", overrides);
         f.set_attribute("/", "scaling", "Hertzian: X = x/a, Y = y/b, P = p/p_h, H = h/c, Delta = delta/c");
         f.flush();
     }
@@ -185,31 +195,51 @@ int run_ehl_tables(int argc, char** argv) {
     SolveInputs in;
     auto* sub = app.add_subcommand("solve", "solve one steady EHL contact (issue 3)");
     SteadyProblem& p = in.problem;
-    sub->add_option("--config", in.config, "TOML file with the same inputs (flags given here win)")
+    sub->add_option("--config", in.config,
+                    "TOML file with the same inputs (keys below; flags given here win over it)")
         ->check(CLI::ExistingFile);
     sub->add_option("--set", in.overrides,
-                    "override a config key, e.g. --set solver.max_cycles=60 (repeatable)")
+                    "override a config key, e.g. --set solver.max_cycles=60 (repeatable; keys below)")
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    sub->add_option("--M", p.M, "Moes load parameter M [-]");
-    sub->add_option("--L", p.L, "Moes lubricant parameter L [-]");
-    sub->add_option("--kappa", p.kappa, "ellipticity a/b in [0.03, 1] [-]");
-    sub->add_option("--grid", p.grid, "points per side of the finest grid, 2^k + 1");
-    sub->add_option("--viscosity", in.viscosity, "roelands | barus");
-    sub->add_option("--density", in.density, "dowson-higginson | incompressible");
-    sub->add_option("--alpha-ref", p.alpha_ref, "closure p_h = alpha_bar/alpha_ref [1/Pa] (default 2.2e-8)");
-    sub->add_option("--z", p.z, "Roelands index z [-] (default 0.67)");
-    sub->add_option("--p0", p.p0, "Roelands reference pressure p0 [Pa] (default 1.96e8)");
-    sub->add_option("--x-in", in.x_in, "inlet X = x/a (default: rule from M, L, kappa)");
-    sub->add_option("--x-out", in.x_out, "outlet X (default: rule)");
-    sub->add_option("--y-half", in.y_half, "half width Y = y/b (default: rule)");
-    sub->add_option("--max-cycles", p.max_cycles, "cycle limit on the finest grid");
-    sub->add_option("--tol-residual", p.tol_residual, "mean |Reynolds residual| tolerance");
-    sub->add_option("--tol-force", p.tol_force, "load balance tolerance");
-    sub->add_option("--tol-delta", p.tol_delta, "Delta change per cycle tolerance");
+    // Ranges as checked by validate(SteadyProblem) / validate(Domain) after parsing (not by CLI11).
+    sub->add_option("--M", p.M, "Moes load parameter M [-], in [0.01, 1e6]")->capture_default_str();
+    sub->add_option("--L", p.L, "Moes lubricant parameter L [-], in [0, 100] (0 = isoviscous)")
+        ->capture_default_str();
+    sub->add_option("--kappa", p.kappa, "ellipticity a/b [-], in [0.03, 1]")->capture_default_str();
+    sub->add_option("--grid", p.grid, "points per side of the finest grid, 2^k + 1 in [5, 4097]")
+        ->capture_default_str();
+    sub->add_option("--viscosity", in.viscosity, "viscosity-pressure law: roelands | barus")
+        ->capture_default_str();
+    sub->add_option("--density", in.density, "density-pressure law: dowson-higginson | incompressible")
+        ->capture_default_str();
+    sub->add_option("--alpha-ref", p.alpha_ref, "closure p_h = alpha_bar/alpha_ref [1/Pa], > 0")
+        ->capture_default_str();
+    sub->add_option("--z", p.z, "Roelands pressure-viscosity index z [-], in [0.001, 2]")
+        ->capture_default_str();
+    sub->add_option("--p0", p.p0, "Roelands reference pressure p0 [Pa], > 0")->capture_default_str();
+    sub->add_option("--x-in", in.x_in, "inlet X = x/a, in [-1000, -1]; 0 = rule from M, L, kappa")
+        ->capture_default_str();
+    sub->add_option("--x-out", in.x_out, "outlet X, in [1, 1000]; 0 = rule")->capture_default_str();
+    sub->add_option("--y-half", in.y_half, "half width Y = y/b, in [1, 1000]; 0 = rule")
+        ->capture_default_str();
+    sub->add_option("--max-cycles", p.max_cycles,
+                    "finest-grid cycle limit per strategy attempt, integer in [0, 10000]")
+        ->capture_default_str();
+    sub->add_option("--tol-residual", p.tol_residual, "tolerance of the mean |Reynolds residual|, > 0")
+        ->capture_default_str();
+    sub->add_option("--tol-force", p.tol_force, "tolerance of the load balance |1 - load|, > 0")
+        ->capture_default_str();
+    sub->add_option("--tol-delta", p.tol_delta, "tolerance of the Delta change per cycle, > 0")
+        ->capture_default_str();
     sub->add_option("--out", in.out,
                     "write P, H, X, Y and all inputs/summary (attributes) to this HDF5 file");
     sub->add_flag("--json", in.json, "print one JSON object on stdout");
+    sub->footer(
+        "Exit code: 0 converged, 2 not converged (the results are still written), 1 invalid input or "
+        "error.\n\nConfig keys of --config / --set (ranges checked when the file is read: tolerances, "
+        "alpha_ref and p0 are bounded there more tightly than as flags):\n" +
+        solve_schema().describe());
     TableCommands tables(app);
     TransientCommand transient(app);
     try {

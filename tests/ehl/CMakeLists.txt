@@ -33,3 +33,14 @@ ehlb_add_script_test(Sweep.DampingKillAndResume
   LABELS mpi
   TIMEOUT 600
   SERIAL)
+
+# `ehl_tables solve` outputs: JSON keys, HDF5 fields/axes/input attributes, --config = flags (33^2, < 10 s).
+ehlb_add_script_test(Solve.OutputsJsonHdf5Config
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solve_outputs_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/solve_outputs
+  LABELS unit
+  TIMEOUT 60)
+# scripts/ehl_validate_report.py lists solves that failed to run (synthetic input, no solver).
+ehlb_add_script_test(Scripts.ValidateReportFailedSolves
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_report_test.sh ${CMAKE_CURRENT_BINARY_DIR}/validate_report
+  LABELS unit
+  TIMEOUT 60)

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# scripts/ehl_validate_report.py on a synthetic scripts/ehl_validate.sh output (CTest label unit): every
+# section with solves that failed to run ({"failed_args": ...} lines, as ehl_validate.sh writes them) and an
+# unreadable line must give a report that lists them, instead of a KeyError.
+# usage: validate_report_test.sh <workdir>
+set -euo pipefail
+work="$1"
+here="$(cd "$(dirname "$0")" && pwd)"
+PY=/usr/bin/python3
+rm -rf "$work"
+mkdir -p "$work"
+"$PY" - "$work" <<'PY'
+import json, sys
+w = sys.argv[1]
+
+
+def ok(M, L, k, g, a=2.2e-8, d=0.9, **kw):
+    r = dict(M=M, L=L, kappa=k, grid=g, alpha_ref=a, delta_inf=d, hc=0.1, hmin=0.05, pmax=1.1, hc_moes=1.0,
+             converged=True, status="converged", cycles=10, wall_s=0.1,
+             domain=dict(x_in=-4.5, x_out=1.5, y_half=3.0))
+    r.update(kw)
+    return json.dumps(r)
+
+
+def bad(a):
+    return json.dumps({"failed_args": a})
+
+
+files = {
+    "grid": [ok(200, 10, 1, 65, d=0.937), ok(200, 10, 1, 129, d=0.924), bad("--M 200 --L 10 --kappa 1 --grid 257")],
+    "nijenbanning": [ok(20, 5, 1, 257), bad("--M 50 --L 5 --kappa 1 --grid 257 --viscosity barus")],
+    "fits": [ok(20, 0, 1, 257), bad("--M 50 --L 0 --kappa 1 --grid 257"), bad("--M 50 --L 1 --kappa 0.22 --grid 257")],
+    "closure": [ok(200, 10, 1, 257), bad("--M 200 --L 10 --kappa 1 --grid 257 --alpha-ref 4.4e-8")],
+    "domain": [bad("--M 50 --L 5 --kappa 0.05 --grid 257 --x-in -6"), "{truncated"],
+    "sweep": [ok(5, 0, 1, 129), bad("--M 10 --L 0 --kappa 1 --grid 129")],
+}
+for name, lines in files.items():
+    open("%s/%s.jsonl" % (w, name), "w").write("\n".join(lines) + "\n")
+PY
+"$PY" "$here/../../scripts/ehl_validate_report.py" "$work" > "$work/report.md"
+fail=0
+expect() { # count, pattern
+    local n
+    n=$(grep -cF -- "$2" "$work/report.md" || true)
+    if [ "$n" -ne "$1" ]; then echo "FAIL: '$2' found $n times, expected $1"; fail=1; fi
+}
+expect 5 "solve(s) failed to run"
+expect 1 '`--M 200 --L 10 --kappa 1 --grid 257`'
+expect 1 '| 0.22 | 50 | 1 | 257 | `--M 50 --L 1 --kappa 0.22 --grid 257` |'
+expect 2 "| failed to run |"
+expect 1 "(line 2 of domain.jsonl is not JSON)"
+expect 1 "1 converged, 1 failed to run"
+if [ $fail -ne 0 ]; then sed 's/^/    | /' "$work/report.md"; exit 1; fi
+echo "validate report: failed solves listed"
