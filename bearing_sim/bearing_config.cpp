@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace bearing {
 
@@ -194,6 +195,34 @@ std::string to_string(ContactDamping d) {
 
 namespace {
 
+/// Largest number of balls of diameter D [m] that fit on the pitch circle d_m [m] without overlapping
+/// (d_m sin(pi/Z) > D) [-].
+int max_balls(double ball_diameter, double pitch_diameter) {
+    int z = 3;
+    while (pitch_diameter * std::sin(std::numbers::pi / (z + 1)) > ball_diameter)
+        ++z;
+    return z;
+}
+
+/// Angle of the outer groove edge seen from the groove curvature centre, asin(z0 / (f_o D)) with z0 the
+/// groove half-width at the shoulders [rad]; the caller has checked 0 < groove depth < f_o D.
+double groove_edge_angle(const BearingGeometry& g) {
+    const double rg = g.outer_conformity * g.ball_diameter;
+    const double depth = 0.5 * (g.outer_groove_diameter() - g.outer_shoulder_diameter);
+    return std::asin(std::sqrt(rg * rg - (rg - depth) * (rg - depth)) / rg);
+}
+
+/// Largest radial clearance whose free contact angle stays below the groove edge angle [m] (bisection:
+/// the clearance raises the free angle and, through the groove bottom diameter, the edge angle).
+double max_clearance_on_groove(BearingGeometry g) {
+    double lo = 0.0, hi = 2.0 * g.centre_distance();
+    for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+        g.radial_clearance = 0.5 * (lo + hi);
+        (g.free_contact_angle() < groove_edge_angle(g) ? lo : hi) = g.radial_clearance;
+    }
+    return lo;
+}
+
 BearingConfig build(common::Config cfg) {
     BearingConfig b;
     b.name = cfg.string("name");
@@ -210,6 +239,10 @@ BearingConfig build(common::Config cfg) {
     g.outer_shoulder_diameter = cfg.real("geometry.outer_shoulder_diameter");
 
     // Impossible geometry.
+    if (g.outer_conformity >= 1.0)
+        cfg.fail("geometry.outer_conformity",
+                 "must be < 1 (the outer ring section supports f_o in (0.5, 1): groove radius between the "
+                 "ball radius and the ball diameter)");
     if (g.ball_diameter >= 0.5 * g.pitch_diameter)
         cfg.fail("geometry.ball_diameter", "must be smaller than half the pitch diameter");
     if (g.bore >= g.inner_groove_diameter())
@@ -234,6 +267,22 @@ BearingConfig build(common::Config cfg) {
     if (g.radial_clearance >= 2.0 * g.centre_distance())
         cfg.fail("geometry.radial_clearance",
                  "exceeds 2 (f_i + f_o - 1) D: the balls can never touch both grooves");
+    // Z balls of diameter D fit on the pitch circle when neighbours do not overlap: chord d_m sin(pi/Z) > D.
+    if (!(g.pitch_diameter * std::sin(std::numbers::pi / g.balls) > g.ball_diameter))
+        cfg.fail("geometry.balls",
+                 "balls of D = " + common::format_value(g.ball_diameter) +
+                     " m overlap on the pitch circle d_m = " + common::format_value(g.pitch_diameter) +
+                     " m (the chord d_m sin(pi/Z) must exceed D): at most " +
+                     std::to_string(max_balls(g.ball_diameter, g.pitch_diameter)) + " balls fit");
+    // The unloaded contact (free contact angle) must lie on the outer raceway, not beyond its edge.
+    if (!(g.free_contact_angle() < groove_edge_angle(g)))
+        cfg.fail("geometry.radial_clearance",
+                 "puts the unloaded outer contact beyond the groove edge (free contact angle " +
+                     common::format_value(g.free_contact_angle() * 180.0 / std::numbers::pi) +
+                     " deg >= groove edge angle " +
+                     common::format_value(groove_edge_angle(g) * 180.0 / std::numbers::pi) +
+                     " deg): must be below " + common::format_value(max_clearance_on_groove(g)) +
+                     " m for this groove (or lower geometry.outer_shoulder_diameter)");
 
     Materials& m = b.materials;
     m.ball_youngs_modulus = cfg.real("materials.ball_youngs_modulus");

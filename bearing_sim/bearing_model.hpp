@@ -107,8 +107,9 @@ public:
     /// Generalised force of a unit axial ring load (its dot product with x is the mean axial raceway
     /// displacement) [-].
     const Eigen::VectorXd& unit_axial_load() const { return unit_axial_; }
-    /// Start for the statics: the dry rigid-ring (Harris) equilibrium under the axial load.
-    Eigen::VectorXd initial_guess() const;
+    /// Start for the statics: the dry rigid-ring (Harris) equilibrium under load_fraction [-] times the
+    /// axial load (the first step of a load continuation uses a fraction < 1).
+    Eigen::VectorXd initial_guess(double load_fraction = 1.0) const;
     /// Cage speed used for the ball angles [rad/s].
     double cage_speed() const { return cage_speed_; }
 

@@ -26,7 +26,6 @@ NewtonOutcome newton(const BearingModel& model, Eigen::VectorXd& x, const Eigen:
     Eigen::VectorXd r = f - f_ext;
     double rnorm = r.lpNorm<Eigen::Infinity>();
     for (int it = 0; it < o.max_newton; ++it) {
-        out.iterations = it;
         if (!std::isfinite(rnorm)) break;
         const Eigen::VectorXd dx = K.partialPivLu().solve(-r);
         if (!dx.allFinite()) break;
@@ -45,13 +44,13 @@ NewtonOutcome newton(const BearingModel& model, Eigen::VectorXd& x, const Eigen:
         }
         if (!accepted) break;
         x = xn;
+        out.iterations = it + 1;
         model.evaluate(x, zero, {&f, &K, nullptr, nullptr});
         r = f - f_ext;
         rnorm = r.lpNorm<Eigen::Infinity>();
         const double dxn = step * dx.lpNorm<Eigen::Infinity>();
         if (rnorm <= tol_f || (dxn <= o.step_tolerance && rnorm <= 1e3 * tol_f)) {
             out.converged = true;
-            out.iterations = it + 1;
             break;
         }
     }
@@ -74,22 +73,36 @@ StaticResult solve_static(BearingModel& model, const Eigen::VectorXd* start, con
             Eigen::VectorXd trial = x;
             NewtonOutcome nw = newton(model, trial, model.external_force(), tol_f, o);
             res.iterations += nw.iterations;
-            if (!nw.converged) {
-                // Continuation in load from the dry rigid-ring start.
-                trial = model.initial_guess();
+            if (!nw.converged && o.continuation_steps >= 1) {
+                // Continuation in load from the dry rigid-ring start under the first load step. Each step
+                // starts from the previous step's equilibrium; a step that fails ends the continuation
+                // (continuing from an unconverged state could report an equilibrium that the path never
+                // reached).
+                const std::string direct = "Newton did not converge (residual " +
+                                           common::format_value(nw.residual) + " N after " +
+                                           std::to_string(nw.iterations) + " iterations)";
+                const int steps = o.continuation_steps;
+                trial = model.initial_guess(1.0 / steps);
                 const Eigen::VectorXd f_full = model.external_force();
-                for (int k = 1; k <= o.continuation_steps; ++k) {
-                    const double lam = static_cast<double>(k) / o.continuation_steps;
+                for (int k = 1; k <= steps; ++k) {
+                    const double lam = static_cast<double>(k) / steps;
                     nw = newton(model, trial, lam * f_full, tol_f, o);
                     res.iterations += nw.iterations;
-                    if (!nw.converged && k == o.continuation_steps) break;
+                    if (!nw.converged) {
+                        res.message = direct + "; load continuation failed at step " + std::to_string(k) +
+                                      " of " + std::to_string(steps) + " (load fraction " +
+                                      common::format_value(lam) + ", residual " +
+                                      common::format_value(nw.residual) + " N after " +
+                                      std::to_string(nw.iterations) + " iterations)";
+                        break;
+                    }
                 }
             }
             res.residual = nw.residual;
             if (!nw.converged) {
-                res.message = "Newton did not converge (residual " + common::format_value(nw.residual) +
-                              " N after " + std::to_string(res.iterations) +
-                              " iterations, also with load continuation)";
+                if (res.message.empty()) // no continuation (continuation_steps = 0)
+                    res.message = "Newton did not converge (residual " + common::format_value(nw.residual) +
+                                  " N after " + std::to_string(nw.iterations) + " iterations)";
                 break;
             }
             x = trial;

@@ -1,6 +1,7 @@
 #pragma once
 /// Static equilibrium of the bearing model under its external loads: f_int(x) = f_ext, by Newton with a
-/// backtracking line search on the residual norm and, when the direct start fails, a continuation in load;
+/// backtracking line search on the residual norm and, when the direct start fails, a continuation in load
+/// (from the dry rigid-ring start under the first load step; it stops at the first step that fails);
 /// an outer loop refreshes the contact points and laws (BearingModel::set_reference) until consistent.
 
 #include "bearing_sim/bearing_model.hpp"
@@ -17,7 +18,7 @@ struct StaticOptions {
     double angle_tolerance = 1e-10; ///< reference contact-angle change considered converged [rad]
     int max_newton = 60;            ///< Newton iterations per solve
     int max_reference_updates = 40; ///< outer refresh passes (converges linearly, ~0.2 per pass)
-    int continuation_steps = 8;     ///< load steps of the continuation fallback
+    int continuation_steps = 8;     ///< load steps of the continuation fallback (0: none)
 };
 
 /// Static equilibrium and what users ask about it.

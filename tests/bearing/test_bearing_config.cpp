@@ -2,6 +2,7 @@
 #include "common/error.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <string>
 
@@ -9,6 +10,13 @@ using namespace bearing;
 
 namespace {
 const std::string reference = std::string(EHLB_SOURCE_DIR) + "/configs/6202.toml";
+
+/// `key=value` with the value to full precision.
+std::string set(const std::string& key, double value) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s=%.17g", key.c_str(), value);
+    return buf;
+}
 
 std::string error_of(const std::vector<std::string>& overrides) {
     try {
@@ -62,6 +70,51 @@ TEST(BearingConfig, ImpossibleGeometryNamesTheKey) {
               std::string::npos);
     EXPECT_NE(error_of({"operating.axial_load=-1"}).find("operating.axial_load = -1"), std::string::npos);
     EXPECT_NE(error_of({"operating.axial_load=nan"}).find("not a finite number"), std::string::npos);
+}
+
+TEST(BearingConfig, BallsMustFitOnThePitchCircle) {
+    // 6202: D = 5.953 mm on d_m = 25 mm; d_m sin(pi/Z) > D holds up to Z = 13 (chord 5.97 mm), not for 14
+    // (5.56 mm).
+    EXPECT_EQ(error_of({"geometry.balls=13"}), "");
+    const std::string e = error_of({"geometry.balls=14"});
+    EXPECT_NE(e.find("--set: geometry.balls = 14: "), std::string::npos) << e;
+    EXPECT_NE(e.find("at most 13 balls fit"), std::string::npos) << e;
+    EXPECT_NE(error_of({"geometry.balls=9", "geometry.pitch_diameter=16e-3", "geometry.bore=9e-3",
+                        "geometry.outer_shoulder_diameter=20e-3", "geometry.outer_diameter=26e-3"})
+                  .find("at most 8 balls fit"),
+              std::string::npos);
+}
+
+TEST(BearingConfig, FreeContactMustLieOnTheOuterRaceway) {
+    // The unloaded contact at the free contact angle (cos a0 = 1 - P_d/(2 A0)) must lie inside the groove
+    // (a0 < asin(z0/(f_o D)), z0 the groove half-width at the shoulders). For the 6202 the edge angle is
+    // ~24.8 deg, reached at P_d ~ 54.8 um.
+    const std::string e = error_of({"geometry.radial_clearance=60e-6"});
+    EXPECT_NE(
+        e.find("geometry.radial_clearance = 6e-05: puts the unloaded outer contact beyond the groove edge"),
+        std::string::npos)
+        << e;
+    const auto at = e.find("must be below ");
+    ASSERT_NE(at, std::string::npos) << e;
+    const double max_clearance = std::stod(e.substr(at + 14));
+    EXPECT_GT(max_clearance, 50e-6);
+    EXPECT_LT(max_clearance, 60e-6);
+    EXPECT_EQ(error_of({set("geometry.radial_clearance", 0.999 * max_clearance)}), "");
+    EXPECT_NE(
+        error_of({set("geometry.radial_clearance", 1.001 * max_clearance)}).find("beyond the groove edge"),
+        std::string::npos);
+    // A shallow groove (shoulder close to the groove bottom) does the same at the default clearance.
+    EXPECT_NE(error_of({"geometry.outer_shoulder_diameter=30.9e-3"}).find("beyond the groove edge"),
+              std::string::npos);
+}
+
+TEST(BearingConfig, OuterConformityBelowOne) {
+    // The outer ring section needs f_o < 1; the error must come from the config, naming the key.
+    EXPECT_NE(
+        error_of({"geometry.outer_conformity=1.0"}).find("geometry.outer_conformity = 1.0: must be < 1"),
+        std::string::npos);
+    EXPECT_EQ(error_of({"geometry.outer_conformity=0.99"}), "");
+    EXPECT_EQ(error_of({"geometry.inner_conformity=1.0"}), ""); // the inner groove has no such limit
 }
 
 TEST(BearingConfig, PositionsInFileErrors) {

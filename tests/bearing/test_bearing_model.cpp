@@ -32,6 +32,37 @@ std::shared_ptr<const OuterRing> rigid_ring(const BearingConfig& c) {
     return std::make_shared<RigidOuterRing>(section_of(c), c.materials.ring_density);
 }
 
+/// Largest error of the analytic tangent d f_int / dx of `model` at x against central differences with
+/// step h [m], entry by entry over the largest entry of the contact part of its column (the tangent less
+/// the constant ring stiffness, whose finite difference is exact up to rounding) [-]. Columns without
+/// contact coupling (fixed-interface modes vanish on the raceway) are measured against the largest contact
+/// entry of the whole tangent.
+double tangent_error(const BearingModel& model, const Eigen::VectorXd& x, double h) {
+    const int n = model.size();
+    const int nr = model.ring_size();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    Eigen::MatrixXd K(n, n);
+    model.evaluate(x, zero, {nullptr, &K, nullptr, nullptr});
+    Eigen::MatrixXd Kc = K;
+    Kc.topLeftCorner(nr, nr) -= model.ring().stiffness();
+    const double kc_max = Kc.lpNorm<Eigen::Infinity>();
+    Eigen::VectorXd fp(n), fm(n);
+    double worst = 0.0;
+    for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd xp = x, xm = x;
+        xp(j) += h;
+        xm(j) -= h;
+        model.evaluate(xp, zero, {&fp, nullptr, nullptr, nullptr});
+        model.evaluate(xm, zero, {&fm, nullptr, nullptr, nullptr});
+        Eigen::VectorXd diff = K.col(j) - (fp - fm) / (2 * h);
+        // The analytic tangent adds 1 N/m to ball DOFs (regularisation of open dry contacts).
+        if (j >= nr) diff(j) -= 1.0;
+        const double scale = std::max(Kc.col(j).lpNorm<Eigen::Infinity>(), 1e-3 * kc_max);
+        worst = std::max(worst, diff.lpNorm<Eigen::Infinity>() / scale);
+    }
+    return worst;
+}
+
 } // namespace
 
 TEST(BearingModel, RigidRingDryStaticsEqualsHarris) {
@@ -50,36 +81,30 @@ TEST(BearingModel, RigidRingDryStaticsEqualsHarris) {
 }
 
 TEST(BearingModel, JacobianMatchesFiniteDifferences) {
-    for (const char* law : {"dry", "ehl-fit"}) {
-        const BearingConfig c = reference(
-            {std::string("contact.model=") + law, "operating.shaft_speed=6000", "operating.radial_load=20"});
-        BearingModel model(c, rigid_ring(c));
-        const StaticResult s = solve_static(model);
-        ASSERT_TRUE(s.converged) << s.message;
-        Eigen::VectorXd x = s.x;
-        for (int i = 0; i < x.size(); ++i)
-            x(i) += 1e-8 * std::sin(1.0 + i); // off equilibrium
-        const int n = model.size();
-        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-        Eigen::MatrixXd K(n, n);
-        Eigen::VectorXd fp(n), fm(n);
-        model.evaluate(x, zero, {nullptr, &K, nullptr, nullptr});
-        double worst = 0.0;
-        for (int j = 0; j < n; ++j) {
-            const double h = 1e-10;
-            Eigen::VectorXd xp = x, xm = x;
-            xp(j) += h;
-            xm(j) -= h;
-            model.evaluate(xp, zero, {&fp, nullptr, nullptr, nullptr});
-            model.evaluate(xm, zero, {&fm, nullptr, nullptr, nullptr});
-            const Eigen::VectorXd col = (fp - fm) / (2 * h);
-            // The analytic tangent adds 1 N/m to ball DOFs (regularisation of open dry contacts).
-            Eigen::VectorXd diff = K.col(j) - col;
-            if (j >= model.ring_size()) diff(j) -= 1.0;
-            worst = std::max(worst, diff.lpNorm<Eigen::Infinity>() / K.col(j).lpNorm<Eigen::Infinity>());
-        }
-        EXPECT_LT(worst, 1e-5) << law;
-    }
+    // Rigid and flexible (CMS) outer ring, every contact law, rotating and at rest, off equilibrium
+    // (radial load: the balls are loaded unequally). FD error: central differences with h = 1e-10 m on
+    // approaches >= ~1 um have a truncation error ~ (h/delta)^2/24 < 1e-9 and a rounding error ~ eps |f| / h
+    // ~ 1e-4 N/m against contact stiffnesses ~ 1e7 N/m. A missing or wrong term is larger than 1e-5: the
+    // smallest one, the geometric stiffness F/l of a contact (~1e5 N/m), is ~1e-3 of the contact stiffness.
+    const BearingConfig c0 = reference();
+    const std::shared_ptr<const OuterRing> rings[] = {rigid_ring(c0), build_outer_ring(c0)};
+    for (const auto& ring : rings)
+        for (const char* law : {"dry", "ehl-fit", "ehl-table"})
+            for (const char* rpm : {"6000", "0"}) {
+                const std::string what = std::string(ring->size() > 6 ? "flexible" : "rigid") + " ring, " +
+                                         law + ", " + rpm + " rpm";
+                const BearingConfig c =
+                    reference({std::string("contact.model=") + law,
+                               std::string("operating.shaft_speed=") + rpm, "operating.radial_load=20"});
+                BearingModel model(c, ring);
+                const StaticResult s = solve_static(model);
+                ASSERT_TRUE(s.converged) << what << ": " << s.message;
+                Eigen::VectorXd x = s.x;
+                for (int i = 0; i < x.size(); ++i)
+                    x(i) += 1e-8 * std::sin(1.0 + i); // off equilibrium
+                const double e = tangent_error(model, x, 1e-10);
+                EXPECT_LT(e, 1e-5) << what;
+            }
 }
 
 TEST(BearingModel, RigidRingModesAndLabels) {
@@ -195,4 +220,41 @@ TEST(BearingModel, TableContactLawMatchesFitLawWithAFitTable) {
                     0.01 * sf.balls[s].inner.stiffness);
         EXPECT_NEAR(st.balls[s].inner.damping, sf.balls[s].inner.damping, 0.005 * sf.balls[s].inner.damping);
     }
+}
+
+TEST(BearingModel, StaticsFallsBackToLoadContinuation) {
+    // From the unloaded state x = 0 every dry contact is open (gap P_d/4) and the rigid ring has no
+    // stiffness: the tangent is singular and Newton cannot start. The load continuation from the dry
+    // rigid-ring start must find the equilibrium of the direct solve.
+    const BearingConfig c =
+        reference({"contact.model=dry", "operating.shaft_speed=6000", "operating.radial_load=20"});
+    BearingModel model(c, rigid_ring(c));
+    const StaticResult direct = solve_static(model);
+    ASSERT_TRUE(direct.converged) << direct.message;
+    const Eigen::VectorXd open = Eigen::VectorXd::Zero(model.size());
+    StaticOptions no_continuation;
+    no_continuation.continuation_steps = 0;
+    const StaticResult failed = solve_static(model, &open, no_continuation);
+    EXPECT_FALSE(failed.converged);
+    EXPECT_NE(failed.message.find("Newton did not converge"), std::string::npos) << failed.message;
+    const StaticResult s = solve_static(model, &open);
+    ASSERT_TRUE(s.converged) << s.message;
+    EXPECT_LT((s.x - direct.x).lpNorm<Eigen::Infinity>(), 1e-6 * direct.x.lpNorm<Eigen::Infinity>());
+}
+
+TEST(BearingModel, LoadContinuationStopsAtAFailedStep) {
+    // Three Newton iterations are too few for the first load step: the continuation must stop there with
+    // an error naming the step, not carry on from the unconverged state (which used to end "converged"
+    // after 4 of 8 failed steps).
+    const BearingConfig c =
+        reference({"contact.model=dry", "operating.shaft_speed=6000", "operating.radial_load=20"});
+    BearingModel model(c, rigid_ring(c));
+    StaticOptions o;
+    o.max_newton = 3;
+    o.continuation_steps = 8;
+    const StaticResult s = solve_static(model, nullptr, o);
+    EXPECT_FALSE(s.converged);
+    EXPECT_NE(s.message.find("load continuation failed at step 1 of 8 (load fraction 0.125"),
+              std::string::npos)
+        << s.message;
 }
