@@ -7,12 +7,13 @@ add_library(bearing
   rigid_ring.cpp
   contact_analysis.cpp
   app.cpp
-  # bearing model: ring interface, contact laws, balls and contact geometry, statics, modes
+  # bearing model: ring interface, contact laws, balls and contact geometry, statics, modes, mode tracking
   outer_ring.cpp
   contact_laws.cpp
   bearing_model.cpp
   statics.cpp
   modal.cpp
+  mode_tracking.cpp
   analysis.cpp
   results_io.cpp
   # outer ring: section geometry, mapped Q9 mesh, Fourier-axisymmetric FE, eigen-solver, CMS reduction

@@ -1,8 +1,10 @@
 #include "bearing_sim/analysis.hpp"
 
+#include "bearing_sim/mode_tracking.hpp"
 #include "common/error.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <map>
 
 namespace bearing {
@@ -53,14 +55,30 @@ StaticResult run_static_from(BearingModel& model, const Eigen::VectorXd& start) 
     return s;
 }
 
-/// Frequencies of `modes` in the order of `keys` (0 where a key has no match).
-std::vector<double> match(const std::vector<std::string>& keys, const std::vector<BearingMode>& modes) {
-    const std::vector<std::string> k = mode_keys(modes);
-    std::vector<double> f(keys.size(), 0.0);
-    for (std::size_t i = 0; i < keys.size(); ++i)
-        for (std::size_t j = 0; j < k.size(); ++j)
-            if (k[j] == keys[i]) f[i] = modes[j].f_hz;
+/// Shapes (columns) and frequencies of `modes`.
+Eigen::MatrixXd shapes_of(const std::vector<BearingMode>& modes, Eigen::Index n) {
+    Eigen::MatrixXd s(n, static_cast<Eigen::Index>(modes.size()));
+    for (std::size_t j = 0; j < modes.size(); ++j)
+        s.col(static_cast<Eigen::Index>(j)) = modes[j].shape;
+    return s;
+}
+
+std::vector<double> frequencies_of(const std::vector<BearingMode>& modes) {
+    std::vector<double> f;
+    for (const auto& m : modes)
+        f.push_back(m.f_hz);
     return f;
+}
+
+/// Tracked modes of one speed: frequency, step MAC and label of the reference modes `ring` [Hz], [-].
+void fill(const TrackStep& t, const std::vector<BearingMode>& modes, const std::vector<int>& ring,
+          std::vector<double>& f, std::vector<double>& mac, std::vector<std::string>& label) {
+    for (int r : ring) {
+        const int j = t.index[r];
+        f.push_back(j >= 0 ? modes[j].f_hz : 0.0);
+        mac.push_back(j >= 0 ? t.mac[r] : 0.0);
+        label.push_back(j >= 0 ? modes[j].label : "");
+    }
 }
 
 void means(const StaticResult& s, double& ai, double& ao, double& fi, double& fo) {
@@ -91,10 +109,18 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
     SweepResult out;
     dry.set_speed(0.0);
     const StaticResult s0 = run_static(dry);
-    std::vector<BearingMode> ring_modes;
-    for (const auto& m : solve_modes(dry, s0.x, fmax))
-        if (m.label != "ball") ring_modes.push_back(m);
-    out.keys = mode_keys(ring_modes);
+    // Every reference mode (ball modes too, so that they keep their own shapes) is tracked; the ring modes
+    // are reported.
+    const std::vector<BearingMode> reference = solve_modes(dry, s0.x, fmax);
+    const std::vector<std::string> all_keys = mode_keys(reference);
+    std::vector<int> ring_modes;
+    for (std::size_t i = 0; i < reference.size(); ++i)
+        if (reference[i].label != "ball") {
+            ring_modes.push_back(static_cast<int>(i));
+            out.keys.push_back(all_keys[i]);
+        }
+    const Eigen::Index n = dry.size();
+    Eigen::MatrixXd track_lub = shapes_of(reference, n), track_dry = track_lub;
 
     const std::vector<double> speeds = cfg.sweep.speeds();
     Eigen::VectorXd x_lub = s0.x, x_nocf = s0.x, x_dry = s0.x;
@@ -115,16 +141,54 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
         x_lub = sl.x;
         means(sl, p.alpha_inner, p.alpha_outer, p.force_inner, p.force_outer);
         p.axial_stiffness = sl.axial_stiffness;
-        p.f_lubricated = match(out.keys, solve_modes(lub, sl.x, 1.5 * fmax));
+        const std::vector<BearingMode> ml = solve_modes(lub, sl.x, 1.5 * fmax);
+        const TrackStep tl = track_modes(track_lub, shapes_of(ml, n), frequencies_of(ml), lub.mass());
+        track_lub = tl.shapes;
+        fill(tl, ml, ring_modes, p.f_lubricated, p.mac_lubricated, p.label_lubricated);
 
         const StaticResult sd = run_static_from(dry, x_dry);
         x_dry = sd.x;
         double ao, fo;
         means(sd, p.alpha_dry, ao, p.force_dry, fo);
-        p.f_dry = match(out.keys, solve_modes(dry, sd.x, 1.5 * fmax));
+        const std::vector<BearingMode> md = solve_modes(dry, sd.x, 1.5 * fmax);
+        const TrackStep td = track_modes(track_dry, shapes_of(md, n), frequencies_of(md), dry.mass());
+        track_dry = td.shapes;
+        fill(td, md, ring_modes, p.f_dry, p.mac_dry, p.label_dry);
+        for (int r : ring_modes) {
+            const double c = track_lub.col(r).dot(dry.mass() * track_dry.col(r));
+            p.mac_lub_dry.push_back(c * c);
+        }
         p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         out.points.push_back(std::move(p));
         if (progress) progress(static_cast<int>(i + 1), static_cast<int>(speeds.size()));
+    }
+    return out;
+}
+
+std::vector<std::string> uncertain_tracks(const SweepResult& sweep, double threshold) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < sweep.points.size(); ++i) {
+        const SweepPoint& p = sweep.points[i];
+        const std::string from =
+            i == 0 ? "the dry 0 rpm reference" : common::format_value(sweep.points[i - 1].speed_rpm) + " rpm";
+        const std::string at = common::format_value(p.speed_rpm) + " rpm";
+        const auto mac_text = [&](double mac) {
+            return "MAC " + common::format_value(std::round(mac * 1000) / 1000) + " < " +
+                   common::format_value(threshold);
+        };
+        for (std::size_t k = 0; k < sweep.keys.size(); ++k) {
+            for (const bool lubricated : {true, false}) {
+                const double mac = lubricated ? p.mac_lubricated[k] : p.mac_dry[k];
+                if (mac < threshold)
+                    out.push_back("mode '" + sweep.keys[k] + "' (" + (lubricated ? "lubricated" : "dry") +
+                                  ") tracked from " + from + " to " + at + " with " + mac_text(mac) +
+                                  ": uncertain track");
+            }
+            if (p.mac_lub_dry[k] < threshold)
+                out.push_back("mode '" + sweep.keys[k] + "' at " + at +
+                              ": lubricated and dry shapes differ (" + mac_text(p.mac_lub_dry[k]) +
+                              "): its ratio compares different shapes");
+        }
     }
     return out;
 }

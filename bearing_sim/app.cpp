@@ -323,11 +323,21 @@ int run_analysis(const CommonOptions& o, Task task) {
             }
             std::cout << r.pretty(5);
         }
+        const std::vector<std::string> uncertain = uncertain_tracks(sw);
+        for (const auto& w : uncertain)
+            std::cerr << "warning: speed sweep: " << w << "\n";
         j["sweep"]["keys"] = sw.keys;
+        j["sweep"]["uncertain_track_mac"] = uncertain_track_mac;
+        j["sweep"]["uncertain_tracks"] = uncertain;
         for (const auto& p : sw.points)
             j["sweep"]["points"].push_back({{"speed_rpm", p.speed_rpm},
                                             {"f_lubricated_hz", p.f_lubricated},
                                             {"f_dry_hz", p.f_dry},
+                                            {"mac_lubricated", p.mac_lubricated},
+                                            {"mac_dry", p.mac_dry},
+                                            {"mac_lub_dry", p.mac_lub_dry},
+                                            {"label_lubricated", p.label_lubricated},
+                                            {"label_dry", p.label_dry},
                                             {"alpha_inner_deg", deg(p.alpha_inner)},
                                             {"alpha_outer_deg", deg(p.alpha_outer)},
                                             {"alpha_inner_nocf_deg", deg(p.alpha_inner_nocf)},

@@ -5,6 +5,7 @@
 #include "common/output.hpp"
 #include "common/version.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -178,10 +179,12 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         cols.push_back("f_" + c + "_hz");
         cols.push_back("f_dry_" + c + "_hz");
         cols.push_back("ratio_" + c);
+        cols.push_back("mac_" + c);
     }
     common::Table t(cols);
     const std::size_t n = sw.points.size(), m = sw.keys.size();
-    std::vector<double> speed, flub(n * m), fdry(n * m), ai, ao, ain, aon, ad, qi, qo, qin, qon, qd, ka;
+    std::vector<double> speed, flub(n * m), fdry(n * m), mlub(n * m), mdry(n * m), mld(n * m), ai, ao, ain,
+        aon, ad, qi, qo, qin, qon, qd, ka;
     for (std::size_t i = 0; i < n; ++i) {
         const SweepPoint& p = sw.points[i];
         t.row()
@@ -200,9 +203,13 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         for (std::size_t k = 0; k < m; ++k) {
             t.add(p.f_lubricated[k])
                 .add(p.f_dry[k])
-                .add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0);
+                .add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0)
+                .add(std::min({p.mac_lubricated[k], p.mac_dry[k], p.mac_lub_dry[k]}));
             flub[i * m + k] = p.f_lubricated[k];
             fdry[i * m + k] = p.f_dry[k];
+            mlub[i * m + k] = p.mac_lubricated[k];
+            mdry[i * m + k] = p.mac_dry[k];
+            mld[i * m + k] = p.mac_lub_dry[k];
         }
         speed.push_back(p.speed_rpm);
         ai.push_back(p.alpha_inner);
@@ -220,10 +227,16 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
     common::write_text_atomic(dir / "sweep.csv",
                               t.csv(provenance(cfg, "sweep") + "\nfrequencies: lubricated (" +
                                     to_string(cfg.contact.model) +
-                                    ") and dry; ratio = lubricated/dry; 0 = mode "
-                                    "not found at that speed; angles and loads are means over the balls"));
-    for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{
-             &speed, &flub, &fdry, &ai, &ao, &ain, &aon, &ad, &qi, &qo, &qin, &qon, &qd, &ka})
+                                    ") and dry; each mode of the dry 0 rpm reference followed from speed "
+                                    "to speed by its shape (mass-weighted MAC), named at the reference; "
+                                    "ratio = lubricated/dry; mac = smallest MAC of the lubricated and dry "
+                                    "steps from the previous speed and of the lubricated vs dry shape (< " +
+                                    common::format_value(uncertain_track_mac) +
+                                    ": uncertain track); 0 = mode not found at that speed; angles and "
+                                    "loads are means over the balls"));
+    for (const std::vector<double>* v :
+         std::initializer_list<const std::vector<double>*>{&speed, &flub, &fdry, &mlub, &mdry, &mld, &ai, &ao,
+                                                           &ain, &aon, &ad, &qi, &qo, &qin, &qon, &qd, &ka})
         check_finite(*v, "sweep.h5");
     std::string keys;
     for (std::size_t k = 0; k < m; ++k)
@@ -237,7 +250,14 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         h.write("/modes/f_dry_hz", fdry, {n, m});
         h.set_attribute("/modes/f_lubricated_hz", "keys", keys);
         h.set_attribute("/modes/f_dry_hz", "keys", keys);
-        h.set_attribute("/modes", "note", "columns follow the 'keys' attribute; 0 = mode not found");
+        h.write("/modes/mac_lubricated", mlub, {n, m});
+        h.write("/modes/mac_dry", mdry, {n, m});
+        h.write("/modes/mac_lub_dry", mld, {n, m});
+        h.set_attribute("/modes", "note",
+                        "columns follow the 'keys' attribute (names at the dry 0 rpm reference); each mode "
+                        "followed from speed to speed by its shape; mac_lubricated/mac_dry: mass-weighted "
+                        "MAC with the previous speed (first row: with the reference), mac_lub_dry: of the "
+                        "lubricated and dry shapes at the same speed; 0 = mode not found");
         h.write("/contact/alpha_inner", ai);
         h.write("/contact/alpha_outer", ao);
         h.write("/contact/alpha_inner_nocf", ain);

@@ -4,6 +4,7 @@ ehlb_add_test(test_bearing_config
     test_bearing_config.cpp
     test_rigid_ring.cpp
     test_bearing_model.cpp
+    test_mode_tracking.cpp
   LIBS bearing
   LABELS unit)
 
