@@ -104,6 +104,7 @@ int run_contact(const CommonOptions& o) {
         j["version"] = common::program_version();
         j["commit"] = common::git_commit();
         j["config"] = cfg.raw.source();
+        j["set"] = cfg.overrides;
         j["contact_angle_deg"] = deg(a.dry.contact_angle);
         j["free_contact_angle_deg"] = deg(a.dry.free_angle);
         j["ball_load_N"] = a.dry.ball_load;
@@ -285,6 +286,7 @@ int run_analysis(const CommonOptions& o, Task task) {
     j["version"] = common::program_version();
     j["commit"] = common::git_commit();
     j["config"] = cfg.raw.source();
+    j["set"] = cfg.overrides;
     j["ring"] = ring->description();
     // Everything is computed before the first file is written: a failed analysis leaves no output.
     std::vector<std::function<void()>> writes{[&] { write_effective_config(out, cfg, name); }};

@@ -327,6 +327,10 @@ BearingConfig build(common::Config cfg) {
         }
         if (!std::filesystem::exists(p)) cfg.fail("contact.table", "file does not exist");
         c.table_path = p.string();
+        // the effective config names the table absolutely, so that it can be run from anywhere
+        const std::string resolved = std::filesystem::absolute(p).lexically_normal().string();
+        if (resolved != cfg.string("contact.table"))
+            cfg.set("contact.table", resolved, cfg.where("contact.table"));
     }
     if (c.damping == ContactDamping::table && c.model != ContactModel::ehl_table)
         cfg.fail("contact.damping", "= table needs contact.model = ehl-table");
@@ -413,12 +417,16 @@ BearingConfig build(common::Config cfg) {
 
 BearingConfig load_bearing_config(const std::filesystem::path& path,
                                   const std::vector<std::string>& overrides) {
-    return build(common::parse_config_file(bearing_schema(), path, overrides));
+    BearingConfig b = build(common::parse_config_file(bearing_schema(), path, overrides));
+    b.overrides = overrides;
+    return b;
 }
 
 BearingConfig parse_bearing_config(const std::string& text, const std::string& source_name,
                                    const std::vector<std::string>& overrides) {
-    return build(common::parse_config_string(bearing_schema(), text, source_name, overrides));
+    BearingConfig b = build(common::parse_config_string(bearing_schema(), text, source_name, overrides));
+    b.overrides = overrides;
+    return b;
 }
 
 } // namespace bearing

@@ -147,6 +147,8 @@ struct BearingConfig {
     std::string output_directory;
     /// The effective configuration (every key) as TOML, recorded in every output.
     std::string effective_toml;
+    /// The --set overrides as given ("key=value"), recorded beside the config path in every output.
+    std::vector<std::string> overrides;
     /// The validated generic config (for the position of keys in messages).
     common::Config raw;
 };

@@ -31,15 +31,23 @@ void write_common_attributes(common::h5::File& f, const BearingConfig& cfg, cons
     f.set_attribute("/", "version", common::program_version());
     f.set_attribute("/", "git_commit", common::git_commit());
     f.set_attribute("/", "config_file", cfg.raw.source());
+    f.set_attribute("/", "config_overrides", overrides_text(cfg));
     f.set_attribute("/", "effective_config", cfg.effective_toml);
     f.set_attribute("/", "contact_model", to_string(cfg.contact.model));
 }
 
 } // namespace
 
+std::string overrides_text(const BearingConfig& cfg) {
+    std::string s;
+    for (const std::string& o : cfg.overrides)
+        s += " --set " + o;
+    return s;
+}
+
 std::string provenance(const BearingConfig& cfg, const std::string& command) {
     return "bearing_sim " + command + " | version " + common::program_version() + " | commit " +
-           common::git_commit() + " | config " + cfg.raw.source();
+           common::git_commit() + " | config " + cfg.raw.source() + overrides_text(cfg);
 }
 
 void write_effective_config(const fs::path& dir, const BearingConfig& cfg, const std::string& command) {

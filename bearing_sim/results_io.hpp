@@ -9,7 +9,10 @@
 
 namespace bearing {
 
-/// Provenance line "bearing_sim <command> | version | commit | config".
+/// The --set overrides of the run as " --set k=v ..." ("" if none).
+std::string overrides_text(const BearingConfig& cfg);
+
+/// Provenance line "bearing_sim <command> | version | commit | config [--set k=v ...]".
 std::string provenance(const BearingConfig& cfg, const std::string& command);
 
 /// How the contact laws obtained their values over all balls: the described union of the flags of the

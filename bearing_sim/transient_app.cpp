@@ -172,6 +172,7 @@ void write_outputs(const fs::path& dir, const BearingConfig& cfg, const Transien
         h.set_attribute("/", "version", common::program_version());
         h.set_attribute("/", "git_commit", common::git_commit());
         h.set_attribute("/", "config_file", cfg.raw.source());
+        h.set_attribute("/", "config_overrides", overrides_text(cfg));
         h.set_attribute("/", "effective_config", cfg.effective_toml);
         h.set_attribute("/", "contact_model", to_string(cfg.contact.model));
         h.set_attribute("/", "contact_damping", to_string(cfg.contact.damping));
@@ -325,6 +326,7 @@ int run_transient_command(const std::string& config, const std::vector<std::stri
         j["version"] = common::program_version();
         j["commit"] = common::git_commit();
         j["config"] = cfg.raw.source();
+        j["set"] = cfg.overrides;
         j["speed_rpm"] = cfg.operating.shaft_speed_rpm;
         j["axial_load_N"] = cfg.operating.axial_load;
         j["contact_damping"] = to_string(cfg.contact.damping);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
 
@@ -48,6 +49,21 @@ TEST(BearingConfig, OverridesAreRecorded) {
     EXPECT_EQ(c.contact.model, ContactModel::dry);
     EXPECT_NE(c.effective_toml.find("axial_load = 100.0"), std::string::npos);
     EXPECT_EQ(c.raw.where("operating.axial_load"), "--set");
+    EXPECT_EQ(c.overrides, (std::vector<std::string>{"operating.axial_load=100", "contact.model=dry"}));
+}
+
+TEST(BearingConfig, EffectiveConfigRunsFromAnyDirectory) {
+    // The reference config names its table relative to itself; the effective config names it absolutely,
+    // so that an output's effective_config.toml can be run again from anywhere.
+    const BearingConfig c = load_bearing_config(reference);
+    ASSERT_EQ(c.contact.model, ContactModel::ehl_table);
+    const std::string abs =
+        std::filesystem::absolute(std::string(EHLB_SOURCE_DIR) + "/configs/tables/ehl_default.h5")
+            .lexically_normal()
+            .string();
+    EXPECT_NE(c.effective_toml.find("table = \"" + abs + "\""), std::string::npos) << c.effective_toml;
+    const BearingConfig again = parse_bearing_config(c.effective_toml, "effective.toml");
+    EXPECT_EQ(again.effective_toml, c.effective_toml);
 }
 
 TEST(BearingConfig, ImpossibleGeometryNamesTheKey) {

@@ -37,26 +37,36 @@ void expect_finite(const SteadySolution& s) {
 } // namespace
 
 TEST(EhlSteady, DryLimitIsoviscousHighLoad) {
-    // L = 0 and large M: Delta -> 1 and the pressure tends to Hertz (within the discretization error)
+    // L = 0 and large M: Delta -> 1 and the pressure tends to Hertz (within the discretization error).
+    // 1 - Delta is only ~0.013 at M = 500, so the approach is checked against the isoviscous law of eq 6
+    // (1 - Delta = p M^q, q(0) = -0.946) and the trend in M, not just against 1.
+    auto hertz_dev = [](const SteadySolution& s) {
+        double dev = 0.0;
+        for (std::size_t j = 0; j < s.Y.size(); ++j)
+            for (std::size_t i = 0; i < s.X.size(); ++i) {
+                const double r2 = s.X[i] * s.X[i] + s.Y[j] * s.Y[j];
+                if (r2 < 0.5) dev = std::max(dev, std::fabs(s.P(j, i) - std::sqrt(1.0 - r2)));
+            }
+        return dev;
+    };
     const auto s = solve_steady(problem(500.0, 0.0, 1.0, 129));
     ASSERT_TRUE(s.converged) << s.reason;
     expect_finite(s);
-    EXPECT_NEAR(s.delta_inf, 1.0, 0.02);
     EXPECT_GT(s.hmin, 0.0);
-    double dev = 0.0;
-    for (std::size_t j = 0; j < s.Y.size(); ++j)
-        for (std::size_t i = 0; i < s.X.size(); ++i) {
-            const double r2 = s.X[i] * s.X[i] + s.Y[j] * s.Y[j];
-            if (r2 < 0.5) dev = std::max(dev, std::fabs(s.P(j, i) - std::sqrt(1.0 - r2)));
-        }
+    const double dev = hertz_dev(s);
     std::printf("dry limit M = 500, L = 0: Delta %.5f, max |P - P_hertz| (r < 0.71) %.4f\n", s.delta_inf,
                 dev);
     EXPECT_LT(dev, 0.02);
     EXPECT_NEAR((3.0 / (2.0 * M_PI)) * s.P.sum() * (s.X[1] - s.X[0]) * (s.Y[1] - s.Y[0]), 1.0, 1e-5);
-    // heavier load: closer to Hertz
+    const double fit500 = common::delta_inf_fit(500.0, 0.0, 1.0).value;
+    EXPECT_NEAR(s.delta_inf, fit500, 0.003); // measured 0.98726 vs 0.98830
+    // lighter load: further from Hertz, by the isoviscous power law
     const auto light = solve_steady(problem(100.0, 0.0, 1.0, 129));
     ASSERT_TRUE(light.converged) << light.reason;
-    EXPECT_LT(1.0 - s.delta_inf, 1.0 - light.delta_inf);
+    EXPECT_NEAR(light.delta_inf, common::delta_inf_fit(100.0, 0.0, 1.0).value, 0.01); // 0.93978 vs 0.94632
+    const double q = std::log((1.0 - s.delta_inf) / (1.0 - light.delta_inf)) / std::log(5.0);
+    EXPECT_NEAR(q, -(0.6 + 0.6 / std::sqrt(3.0)), 0.06) << "exponent of 1 - Delta in M"; // measured -0.966
+    EXPECT_LT(dev, hertz_dev(light));
 }
 
 TEST(EhlSteady, SecondOrderGridConvergence) {
