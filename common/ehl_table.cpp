@@ -210,6 +210,10 @@ void EhlTable::write(const std::filesystem::path& path) const {
                "estimated numerical (discretisation) part of C");
             ds(t::damping_fit_rms, d.fit_rms, "-", "rms misfit of the spring-damper fit (eq 8)");
             f.write(t::damping_status, std::span<const std::int32_t>(d.status), dims);
+            f.set_attribute(
+                t::damping_status, t::attr_meaning,
+                "-1 not computed, 0 converged, 1 max cycles, 2 diverged, 3 invalid input, 4 flagged "
+                "(numerical part above the flag fraction of C)");
             if (!d.estimate_grid.empty()) {
                 f.write(t::damping_estimate_grid, std::span<const std::int32_t>(d.estimate_grid), dims);
                 f.set_attribute(t::damping_estimate_grid, t::attr_meaning,

@@ -119,7 +119,12 @@ nlohmann::json summary_json(const TransientProblem& p, const DampingRunResult& r
                             bool quasi_static, double wall_s) {
     const TransientResult& t = r.transient;
     const DampingFit& f = r.fit;
-    const bool ok = r.summary.ok && t.converged;
+    namespace tb = common::table;
+    // with an error estimate, "converged" also needs the estimate runs (a flagged C is converged)
+    const bool est_ok = !est || est->status == static_cast<std::int32_t>(tb::CaseStatus::converged) ||
+                        est->status == static_cast<std::int32_t>(tb::CaseStatus::flagged);
+    const bool base_ok = r.summary.ok && t.converged;
+    const bool ok = base_ok && est_ok;
     nlohmann::json j;
     j["command"] = "transient";
     j["version"] = common::program_version();
@@ -161,7 +166,9 @@ nlohmann::json summary_json(const TransientProblem& p, const DampingRunResult& r
         p.steady.M >= common::fit_domain.M_min && p.steady.M <= common::fit_domain.M_max)
         j["C_eq11"] = common::damping_fit(p.steady.M, p.steady.L).value;
     j["converged"] = ok;
-    j["reason"] = ok ? std::string() : (t.converged ? r.summary.reason : t.reason);
+    j["reason"] = ok        ? std::string()
+                  : base_ok ? "error estimate: " + est->reason
+                            : (t.converged ? r.summary.reason : t.reason);
     j["steps"] = t.steps;
     j["unconverged_steps"] = t.unconverged_steps;
     j["relax_fallbacks"] = t.relax_fallbacks;
