@@ -413,11 +413,13 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
     bool have = false;
     int steps = 0;
     work = sol2.work_units;
+    cycles = sol2.cycles;
     for (double m : ladder) {
         sub.M = m;
         SteadySolution r = solve_direct(sub, have ? &prev : nullptr);
         ++steps;
         work += r.work_units;
+        cycles += r.cycles;
         if (!r.converged && !have) continue; // try the next (heavier) rung from scratch
         if (!r.converged) break;
         prev = std::move(r);
@@ -432,6 +434,7 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
     fin.continuation_steps = steps;
     fin.strategy = 6;
     fin.work_units += work;
+    fin.cycles += cycles;
     fin.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
     if (!fin.converged) fin.reason += " (after continuation from M = " + common::format_value(m_from) + ")";
     return fin;

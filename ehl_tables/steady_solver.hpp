@@ -98,7 +98,7 @@ struct SteadySolution {
     double residual = 0.0;      ///< mean |Reynolds residual| on the finest grid [-]
     double force_error = 0.0;   ///< 1 - (3/(2 pi)) int P [-]
     double delta_change = 0.0;  ///< |Delta change| over the last cycle [-]
-    int cycles = 0;             ///< cycles on the finest grid (after FMG), summed over strategy attempts [-]
+    int cycles = 0;             ///< finest-grid cycles after FMG, all attempts and rungs [-]
     double work_units = 0.0;    ///< relaxation work in finest-grid sweep equivalents, all attempts [-]
     int continuation_steps = 0; ///< lighter-load solves used before this one [-]
     int strategy = 1;           ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 and 5: 1 and 3
