@@ -35,9 +35,10 @@ struct TrackStep {
 
 /// Follows the tracked shapes (columns of `tracked`) to the modes of the next point (columns of `shapes`,
 /// frequencies f_hz [Hz]), both in the same coordinates with mass matrix `mass`. Near-degenerate modes
-/// (degenerate_tol [-], relative) are treated as one subspace. Throws common::Error on mismatched sizes.
+/// (degenerate_tol [-], relative; 1e-4 also groups cos/sin pairs split slightly by the model) are treated as
+/// one subspace. Throws common::Error on mismatched sizes.
 TrackStep track_modes(const Eigen::MatrixXd& tracked, const Eigen::MatrixXd& shapes,
                       const std::vector<double>& f_hz, const Eigen::MatrixXd& mass,
-                      double degenerate_tol = 1e-6);
+                      double degenerate_tol = 1e-4);
 
 } // namespace bearing

@@ -426,6 +426,8 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
         have = true;
     }
     if (!have) {
+        sol2.cycles = cycles;
+        sol2.work_units = work;
         sol2.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
         return sol2;
     }

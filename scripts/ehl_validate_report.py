@@ -239,7 +239,8 @@ def main():
                     if not c:
                         row.append("")
                         continue
-                    r = c[0]
+                    solved = [x for x in c if "failed_args" not in x]
+                    r = solved[0] if solved else c[0]
                     if "failed_args" in r:
                         row.append("failed to run")
                         continue
