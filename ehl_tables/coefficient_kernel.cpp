@@ -4,8 +4,9 @@
 
 namespace ehl {
 
-void lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P,
-                            const double* H, double* rho, double* drho, double* eps, int n) {
+__attribute__((target_clones("avx2", "default"))) void
+lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P,
+                       const double* H, double* rho, double* drho, double* eps, int n) {
     const bool roelands = lub.viscosity == common::ViscosityModel::roelands;
     const bool dh = lub.density == common::DensityModel::dowson_higginson;
     const double ab = lub.alpha_bar;

@@ -23,10 +23,17 @@ double antiderivative(double u, double v) {
     return f;
 }
 
-/// Process-wide FFTW plans, one pair per padded size (planning is not thread safe: guarded).
-struct PlanPair {
-    fftw_plan fwd;
-    fftw_plan bwd;
+/// Process-wide FFTW plans, one set per grid size (planning is not thread safe: guarded). The convolution
+/// of apply() is a 2-D real FFT split into its row and column passes, pruned to the rows that are not
+/// zero (forward: the ny - 2 interior rows of P) and to the rows that are needed (inverse: the ny rows of
+/// D); this is the same arithmetic as FFTW's 2-D plan (the same row and column transforms) on about
+/// 3/4 of the work.
+struct PlanSet {
+    fftw_plan full_fwd; ///< 2-D r2c of the whole padded array (the kernel, once per Deformation)
+    fftw_plan row_fwd;  ///< r2c of rows 1 .. ny-2
+    fftw_plan col_fwd;  ///< forward complex transforms of every spectrum column, in place
+    fftw_plan col_bwd;  ///< backward complex transforms of every spectrum column, in place
+    fftw_plan row_bwd;  ///< c2r of rows 0 .. ny-1
 };
 
 std::mutex& plan_mutex() {
@@ -37,29 +44,42 @@ std::mutex& plan_mutex() {
 /// The plans live until exit; then they and FFTW's planner state are released (so leak checkers see a
 /// clean exit).
 struct PlanCache {
-    std::map<std::pair<int, int>, PlanPair> plans;
+    std::map<std::pair<int, int>, PlanSet> plans;
     ~PlanCache() {
-        for (auto& [size, p] : plans) {
-            fftw_destroy_plan(p.fwd);
-            fftw_destroy_plan(p.bwd);
-        }
+        for (auto& [size, p] : plans)
+            for (fftw_plan q : {p.full_fwd, p.row_fwd, p.col_fwd, p.col_bwd, p.row_bwd})
+                fftw_destroy_plan(q);
         fftw_cleanup();
     }
 };
 
-PlanPair get_plans(int s0, int s1, double* rin, fftw_complex* spec, double* rout) {
+/// Plans for the padded size s0 x s1 of an nx x ny grid (s0 = 2 (ny - 1), s1 = 2 (nx - 1)).
+PlanSet get_plans(int ny, int s0, int s1, double* rin, fftw_complex* spec, double* rout) {
     static PlanCache plan_cache;
     auto& cache = plan_cache.plans;
     std::lock_guard<std::mutex> lock(plan_mutex());
     auto it = cache.find({s0, s1});
     if (it != cache.end()) return it->second;
     // Planning with FFTW_ESTIMATE does not touch the arrays; plans are executed on other arrays of the
-    // same (fftw_malloc) alignment through the new-array interface.
-    PlanPair p;
-    // FFTW_MEASURE was measured to gain only ~5 % per solve at 257^2 for ~0.5 s of planning: ESTIMATE.
-    p.fwd = fftw_plan_dft_r2c_2d(s0, s1, rin, spec, FFTW_ESTIMATE);
-    p.bwd = fftw_plan_dft_c2r_2d(s0, s1, spec, rout, FFTW_ESTIMATE);
-    if (!p.fwd || !p.bwd) throw common::Error("FFTW planning failed for size " + std::to_string(s0));
+    // same (fftw_malloc) alignment and the same row offsets through the new-array interface.
+    // FFTW_MEASURE was measured to gain nothing here (257^2: 9.3 against 11.2 ms per 2-D pair, within the
+    // noise of the VM) for ~1 s of planning: ESTIMATE.
+    const int hc = s1 / 2 + 1;
+    const int len_row[1] = {s1};
+    const int len_col[1] = {s0};
+    const unsigned flags = FFTW_ESTIMATE;
+    PlanSet p{};
+    p.full_fwd = fftw_plan_dft_r2c_2d(s0, s1, rin, spec, flags);
+    p.row_fwd = fftw_plan_many_dft_r2c(1, len_row, ny - 2, rin + s1, nullptr, 1, s1, spec + hc, nullptr, 1,
+                                       hc, flags);
+    p.col_fwd =
+        fftw_plan_many_dft(1, len_col, hc, spec, nullptr, hc, 1, spec, nullptr, hc, 1, FFTW_FORWARD, flags);
+    p.col_bwd =
+        fftw_plan_many_dft(1, len_col, hc, spec, nullptr, hc, 1, spec, nullptr, hc, 1, FFTW_BACKWARD, flags);
+    p.row_bwd = fftw_plan_many_dft_c2r(1, len_row, ny, spec, nullptr, 1, hc, rout, nullptr, 1, s1, flags);
+    if (!p.full_fwd || !p.row_fwd || !p.col_fwd || !p.col_bwd || !p.row_bwd)
+        throw common::Error("FFTW planning failed for the padded size " + std::to_string(s0) + " x " +
+                            std::to_string(s1));
     cache.emplace(std::make_pair(s0, s1), p);
     return p;
 }
@@ -83,9 +103,11 @@ Deformation::Deformation(const Grid& g, double kappa) : grid_(g), kappa_(kappa) 
     real_in_ = fftw_alloc_real(nreal);
     real_out_ = fftw_alloc_real(nreal);
     spec_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(ncplx));
-    const PlanPair p = get_plans(s0_, s1_, real_in_, reinterpret_cast<fftw_complex*>(spec_), real_out_);
-    plan_fwd_ = p.fwd;
-    plan_bwd_ = p.bwd;
+    const PlanSet p = get_plans(g.ny, s0_, s1_, real_in_, reinterpret_cast<fftw_complex*>(spec_), real_out_);
+    plan_row_fwd_ = p.row_fwd;
+    plan_col_fwd_ = p.col_fwd;
+    plan_col_bwd_ = p.col_bwd;
+    plan_row_bwd_ = p.row_bwd;
 
     // Kernel on the periodic padded grid: offsets -(n-1)..(n-2) (offset n-1 aliases -(n-1), which only
     // couples boundary nodes, whose pressure is zero). K is even in both offsets, and a coefficient is a
@@ -112,7 +134,7 @@ Deformation::Deformation(const Grid& g, double kappa) : grid_(g), kappa_(kappa) 
                     if (r >= 0 && c >= 0 && (dj < g.ny - 1 || r == dj) && (di < g.nx - 1 || c == di))
                         real_in_[static_cast<std::size_t>(r) * s1_ + c] = v;
         }
-    fftw_execute_dft_r2c(static_cast<fftw_plan>(plan_fwd_), real_in_, reinterpret_cast<fftw_complex*>(spec_));
+    fftw_execute_dft_r2c(p.full_fwd, real_in_, reinterpret_cast<fftw_complex*>(spec_));
     kernel_spec_.assign(spec_, spec_ + ncplx);
     const double inv = 1.0 / static_cast<double>(nreal);
     for (auto& c : kernel_spec_)
@@ -122,8 +144,9 @@ Deformation::Deformation(const Grid& g, double kappa) : grid_(g), kappa_(kappa) 
 
 Deformation::Deformation(Deformation&& o) noexcept
     : grid_(o.grid_), kappa_(o.kappa_), scale_(o.scale_), s0_(o.s0_), s1_(o.s1_), real_in_(o.real_in_),
-      real_out_(o.real_out_), spec_(o.spec_), kernel_spec_(std::move(o.kernel_spec_)), plan_fwd_(o.plan_fwd_),
-      plan_bwd_(o.plan_bwd_) {
+      real_out_(o.real_out_), spec_(o.spec_), kernel_spec_(std::move(o.kernel_spec_)),
+      plan_row_fwd_(o.plan_row_fwd_), plan_col_fwd_(o.plan_col_fwd_), plan_col_bwd_(o.plan_col_bwd_),
+      plan_row_bwd_(o.plan_row_bwd_) {
     o.real_in_ = o.real_out_ = nullptr;
     o.spec_ = nullptr;
 }
@@ -149,13 +172,20 @@ void Deformation::apply(const double* P, double* D) {
         for (int i = 1; i < nx - 1; ++i)
             dst[i] = src[i];
     }
-    fftw_execute_dft_r2c(static_cast<fftw_plan>(plan_fwd_), real_in_, reinterpret_cast<fftw_complex*>(spec_));
-    const std::size_t ncplx = static_cast<std::size_t>(s0_) * (s1_ / 2 + 1);
+    // row pass over the interior rows only; the spectra of the zero rows (0 and ny-1 .. s0-1) are zero
+    const std::size_t hc = static_cast<std::size_t>(s1_ / 2 + 1);
+    auto* spec = reinterpret_cast<fftw_complex*>(spec_);
+    fftw_execute_dft_r2c(static_cast<fftw_plan>(plan_row_fwd_), real_in_ + s1_, spec + hc);
+    std::memset(static_cast<void*>(spec_), 0, hc * sizeof(fftw_complex));
+    std::memset(static_cast<void*>(spec_ + (ny - 1) * hc), 0, (s0_ - ny + 1) * hc * sizeof(fftw_complex));
+    fftw_execute_dft(static_cast<fftw_plan>(plan_col_fwd_), spec, spec);
+    const std::size_t ncplx = static_cast<std::size_t>(s0_) * hc;
     const std::complex<double>* ks = kernel_spec_.data();
     for (std::size_t k = 0; k < ncplx; ++k)
         spec_[k] *= ks[k];
-    fftw_execute_dft_c2r(static_cast<fftw_plan>(plan_bwd_), reinterpret_cast<fftw_complex*>(spec_),
-                         real_out_);
+    fftw_execute_dft(static_cast<fftw_plan>(plan_col_bwd_), spec, spec);
+    // inverse row pass only for the ny rows of D
+    fftw_execute_dft_c2r(static_cast<fftw_plan>(plan_row_bwd_), spec, real_out_);
     for (int j = 0; j < ny; ++j) {
         const double* src = real_out_ + static_cast<std::size_t>(j) * s1_;
         double* dst = D + static_cast<std::size_t>(j) * nx;

@@ -3,7 +3,8 @@
 ///   D(X, Y) = 1/(pi K) int P(X', Y') / sqrt(kappa^2 (X - X')^2 + (Y - Y')^2) dX' dY',
 /// with P piecewise constant on the cells [X_i -+ hx/2] x [Y_j -+ hy/2] around the nodes and the exact
 /// analytic cell integral of the kernel. The discrete convolution D_ij = sum K_(i-i', j-j') P_i'j' is
-/// evaluated in O(N log N) by a zero-padded FFT (FFTW; plans created once per grid size and reused).
+/// evaluated in O(N log N) by a zero-padded FFT (FFTW; plans created once per grid size and reused; row
+/// passes pruned to the non-zero input rows and the needed output rows).
 
 #include "ehl_tables/grid.hpp"
 
@@ -51,8 +52,10 @@ private:
     double* real_out_ = nullptr;
     std::complex<double>* spec_ = nullptr;
     std::vector<std::complex<double>> kernel_spec_; ///< FFT of the kernel, divided by s0 s1
-    void* plan_fwd_ = nullptr;
-    void* plan_bwd_ = nullptr;
+    void* plan_row_fwd_ = nullptr; ///< r2c of the interior rows (FFTW plan, owned by the plan cache)
+    void* plan_col_fwd_ = nullptr; ///< forward column transforms
+    void* plan_col_bwd_ = nullptr; ///< backward column transforms
+    void* plan_row_bwd_ = nullptr; ///< c2r of the ny output rows
 };
 
 } // namespace ehl

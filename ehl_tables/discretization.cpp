@@ -39,6 +39,10 @@ Level::Level(const Grid& grid, const Physics& phys) : g(grid), def(grid, phys.ka
 
 void compute_film(Level& lv) {
     lv.def.apply(lv.P.data(), lv.D.data());
+    update_film(lv);
+}
+
+void update_film(Level& lv) {
     const int n = lv.g.size();
     const double* hg = lv.hgeo.data();
     const double* d = lv.D.data();
@@ -57,33 +61,6 @@ void compute_film(Level& lv) {
 void compute_coefficients(Level& lv, const Physics& phys) {
     lubricant_coefficients(phys.lub, 1.0 / phys.lambda, lv.P.data(), lv.H.data(), lv.rho.data(),
                            lv.drho.data(), lv.eps.data(), lv.g.size());
-}
-
-double reynolds_operator(const Level& lv, const Physics& phys, int i, int j) {
-    const int nx = lv.g.nx;
-    const int c = j * nx + i;
-    const double* P = lv.P.data();
-    const double* eps = lv.eps.data();
-    const double* H = lv.H.data();
-    const double* rho = lv.rho.data();
-    const double ihx2 = 1.0 / (lv.g.hx * lv.g.hx);
-    const double ihy2 = phys.kappa2 / (lv.g.hy * lv.g.hy);
-    const double ee = 0.5 * (eps[c] + eps[c + 1]);
-    const double ew = 0.5 * (eps[c] + eps[c - 1]);
-    const double en = 0.5 * (eps[c] + eps[c + nx]);
-    const double es = 0.5 * (eps[c] + eps[c - nx]);
-    const double pc = P[c];
-    double L = ihx2 * (ee * (P[c + 1] - pc) - ew * (pc - P[c - 1])) +
-               ihy2 * (en * (P[c + nx] - pc) - es * (pc - P[c - nx]));
-    const auto w = wedge_weights(i);
-    double q = w[0] * rho[c] * H[c] + w[1] * rho[c - 1] * H[c - 1];
-    if (w[2] != 0.0) q += w[2] * rho[c - 2] * H[c - 2];
-    L -= q / lv.g.hx;
-    if (lv.squeeze_coef != 0.0 || lv.squeeze_src.size() != 0) {
-        L -= lv.squeeze_coef * rho[c] * H[c];
-        if (lv.squeeze_src.size() != 0) L -= lv.squeeze_src.data()[c];
-    }
-    return L;
 }
 
 void compute_residual(Level& lv, const Physics& phys, bool complementarity) {

@@ -69,6 +69,10 @@ struct Level {
 /// D = D[P] and H = -Delta + hgeo + D (+ htau on coarse grids) on all nodes (one FFT convolution).
 void compute_film(Level& lv);
 
+/// H = -Delta + hgeo + D (+ htau) from the stored D, without a convolution: valid while P is unchanged
+/// since the last compute_film (after a change of Delta or htau only).
+void update_film(Level& lv);
+
 /// rho, d rho/dP and eps at all nodes from the current P and H (eps uses max(H, 0)).
 void compute_coefficients(Level& lv, const Physics& phys);
 
@@ -78,8 +82,34 @@ inline std::array<double, 3> wedge_weights(int i) {
     return {1.0, -1.0, 0.0};
 }
 
-/// L(P) at interior node (i, j) from the current P, H, rho, eps (Reynolds operator, no f).
-double reynolds_operator(const Level& lv, const Physics& phys, int i, int j);
+/// L(P) at interior node (i, j) from the current P, H, rho, eps (Reynolds operator, no f); inline: it is
+/// evaluated at every node of every residual and relaxation sweep.
+inline double reynolds_operator(const Level& lv, const Physics& phys, int i, int j) {
+    const int nx = lv.g.nx;
+    const int c = j * nx + i;
+    const double* P = lv.P.data();
+    const double* eps = lv.eps.data();
+    const double* H = lv.H.data();
+    const double* rho = lv.rho.data();
+    const double ihx2 = 1.0 / (lv.g.hx * lv.g.hx);
+    const double ihy2 = phys.kappa2 / (lv.g.hy * lv.g.hy);
+    const double ee = 0.5 * (eps[c] + eps[c + 1]);
+    const double ew = 0.5 * (eps[c] + eps[c - 1]);
+    const double en = 0.5 * (eps[c] + eps[c + nx]);
+    const double es = 0.5 * (eps[c] + eps[c - nx]);
+    const double pc = P[c];
+    double L = ihx2 * (ee * (P[c + 1] - pc) - ew * (pc - P[c - 1])) +
+               ihy2 * (en * (P[c + nx] - pc) - es * (pc - P[c - nx]));
+    const auto w = wedge_weights(i);
+    double q = w[0] * rho[c] * H[c] + w[1] * rho[c - 1] * H[c - 1];
+    if (w[2] != 0.0) q += w[2] * rho[c - 2] * H[c - 2];
+    L -= q / lv.g.hx;
+    if (lv.squeeze_coef != 0.0 || lv.squeeze_src.size() != 0) {
+        L -= lv.squeeze_coef * rho[c] * H[c];
+        if (lv.squeeze_src.size() != 0) L -= lv.squeeze_src.data()[c];
+    }
+    return L;
+}
 
 /// res = f - L(P) at all interior nodes (0 on the boundary). With complementarity = true, nodes with
 /// P <= 0 whose residual would lower P further get res = 0 (cavitation, P >= 0).

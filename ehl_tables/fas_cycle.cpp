@@ -23,6 +23,11 @@ void FasSolver::refresh(Level& l) {
     compute_coefficients(l, phys);
 }
 
+void FasSolver::refresh_delta(Level& l) {
+    update_film(l);
+    compute_coefficients(l, phys);
+}
+
 void FasSolver::sweep(Level& l) {
     relaxer.sweep(l, phys, pb.relax);
     work += l.g.size() / finest_size;
@@ -48,15 +53,16 @@ void FasSolver::delta_update(Level& f) {
     sec_res = r;
     sec_have = true;
     f.delta += pb.delta_outer_relax * r / slope;
-    refresh(f);
+    refresh_delta(f); // P unchanged since the last sweep or correction
 }
 
 void FasSolver::coarse_solve(Level& l, int iterations, bool update_delta) {
     for (int it = 0; it < iterations; ++it) {
-        sweep(l);
-        const double r = load_residual(l);
-        if (update_delta) l.delta += pb.delta_relax * r;
-        refresh(l);
+        sweep(l); // ends with the film and coefficients of the new P
+        if (update_delta) {
+            l.delta += pb.delta_relax * load_residual(l);
+            refresh_delta(l);
+        }
     }
 }
 
@@ -88,7 +94,7 @@ void FasSolver::cycle(int k) {
     c.htau.resize(c.g.ny, c.g.nx);
     inject(f.H, c.htau);
     c.htau -= c.H;
-    refresh(c);
+    refresh_delta(c);
     restrict_full_weighting(f.res, c.f);
     for (int j = 1; j < c.g.ny - 1; ++j)
         for (int i = 1; i < c.g.nx - 1; ++i)

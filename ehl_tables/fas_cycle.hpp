@@ -43,6 +43,8 @@ public:
 
     /// H, rho, eps of a level from its P and Delta.
     void refresh(Level& l);
+    /// H, rho, eps after a change of Delta (or htau) only: reuses the stored deformation (no convolution).
+    void refresh_delta(Level& l);
     /// One relaxation sweep (work counted in finest-grid sweeps).
     void sweep(Level& l);
     /// Outer load-balance iteration on the current finest level (secant on load(Delta)).

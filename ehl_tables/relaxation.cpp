@@ -13,8 +13,56 @@ inline double& at(double* band, int r, int c) {
 }
 } // namespace
 
+namespace {
+/// Elimination step t of solve_band (pivot search, row swap, elimination of rows t+1, t+2) when rows
+/// t .. t+2 and columns t .. t+4 all exist (t + 4 < m): fixed trip counts, the same arithmetic as the
+/// general step. Row r holds column c at band[r * bw + c - r + 2].
+inline bool eliminate_interior(double* band, double* rhs, int t) {
+    double* r0 = band + static_cast<std::ptrdiff_t>(t) * bw; // row t: columns t .. t+4 at r0[2 .. 6]
+    double* r1 = r0 + bw;                                    // row t+1: columns t .. t+4 at r1[1 .. 5]
+    double* r2 = r1 + bw;                                    // row t+2: columns t .. t+4 at r2[0 .. 4]
+    int p = 0;
+    double best = std::fabs(r0[2]);
+    if (const double v = std::fabs(r1[1]); v > best) {
+        best = v;
+        p = 1;
+    }
+    if (const double v = std::fabs(r2[0]); v > best) {
+        best = v;
+        p = 2;
+    }
+    if (!(best > 0.0) || !std::isfinite(best)) return false;
+    if (p == 1) {
+        for (int c = 0; c < 5; ++c)
+            std::swap(r0[2 + c], r1[1 + c]);
+        std::swap(rhs[t], rhs[t + 1]);
+    } else if (p == 2) {
+        for (int c = 0; c < 5; ++c)
+            std::swap(r0[2 + c], r2[c]);
+        std::swap(rhs[t], rhs[t + 2]);
+    }
+    const double piv = r0[2];
+    if (const double l = r1[1] / piv; l != 0.0) {
+        for (int c = 1; c < 5; ++c)
+            r1[1 + c] -= l * r0[2 + c];
+        r1[1] = 0.0;
+        rhs[t + 1] -= l * rhs[t];
+    }
+    if (const double l = r2[0] / piv; l != 0.0) {
+        for (int c = 1; c < 5; ++c)
+            r2[c] -= l * r0[2 + c];
+        r2[0] = 0.0;
+        rhs[t + 2] -= l * rhs[t];
+    }
+    return true;
+}
+} // namespace
+
 bool solve_band(double* band, double* rhs, int m) {
-    for (int t = 0; t < m; ++t) {
+    int t = 0;
+    for (; t + 4 < m; ++t)
+        if (!eliminate_interior(band, rhs, t)) return false;
+    for (; t < m; ++t) {
         // pivot among rows t .. t+2 in column t
         int p = t;
         double best = std::fabs(at(band, t, t));
@@ -42,12 +90,21 @@ bool solve_band(double* band, double* rhs, int m) {
             rhs[r] -= l * rhs[t];
         }
     }
-    for (int t = m - 1; t >= 0; --t) {
+    for (t = m - 1; t >= 0 && t + 4 >= m; --t) {
         double s = rhs[t];
         const int cmax = std::min(t + 4, m - 1);
         for (int c = t + 1; c <= cmax; ++c)
             s -= at(band, t, c) * rhs[c];
         rhs[t] = s / at(band, t, t);
+    }
+    for (; t >= 0; --t) {
+        const double* r0 = band + static_cast<std::ptrdiff_t>(t) * bw;
+        double s = rhs[t];
+        s -= r0[3] * rhs[t + 1];
+        s -= r0[4] * rhs[t + 2];
+        s -= r0[5] * rhs[t + 3];
+        s -= r0[6] * rhs[t + 4];
+        rhs[t] = s / r0[2];
     }
     return true;
 }

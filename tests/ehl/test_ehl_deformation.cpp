@@ -112,6 +112,13 @@ TEST(EhlDeformation, FftMatchesDirectSummation) {
         P(g.ny - 1, g.nx - 1) = 2.0;
         d.apply(P.data(), a.data());
         EXPECT_LT((a - b).abs().maxCoeff(), 1e-12 * b.abs().maxCoeff());
+        // repeated calls reuse the padded buffers: a new pressure gives its own deformation
+        for (int j = 1; j < g.ny - 1; ++j)
+            for (int i = 1; i < g.nx - 1; ++i)
+                P(j, i) = u(rng) * (i % 3);
+        d.apply(P.data(), a.data());
+        d.apply_direct(P.data(), b.data());
+        EXPECT_LT((a - b).abs().maxCoeff(), 1e-12 * b.abs().maxCoeff()) << "second call, kappa " << kappa;
     }
 }
 
