@@ -382,6 +382,12 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
     const auto q = x.head(n_ring_);
     const auto qd = xdot.head(n_ring_);
     const bool fixed_damping = cfg_.contact.damping == ContactDamping::fixed;
+    // ring-ring blocks of the outer contacts, sum_s psi_s^T (K_s psi_s), formed as one product of the
+    // stacked 2 x n_ring blocks after the loop (8 rank-2 updates cost several times as much)
+    Eigen::MatrixXd psi_all, kpsi_all, cpsi_all;
+    if (req.stiffness || req.damping) psi_all.resize(2 * balls_, n_ring_);
+    if (req.stiffness) kpsi_all.resize(2 * balls_, n_ring_);
+    if (req.damping) cpsi_all.resize(2 * balls_, n_ring_);
     for (int s = 0; s < balls_; ++s) {
         const int j = ball_index(s);
         const Eigen::Vector2d b(0.5 * g.pitch_diameter + x(j), x(j + 1));
@@ -430,7 +436,8 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
             K.block<2, 2>(j, j) += Ko;
             K.block(j, 0, 2, n_ring_) -= Kpsi;
             K.block(0, j, n_ring_, 2) -= Kpsi.transpose();
-            K.topLeftCorner(n_ring_, n_ring_).noalias() += psi.transpose() * Kpsi;
+            psi_all.middleRows<2>(2 * s) = psi;
+            kpsi_all.middleRows<2>(2 * s) = Kpsi;
         }
         if (req.damping) {
             auto& C = *req.damping;
@@ -440,7 +447,8 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
             C.block<2, 2>(j, j) += Co;
             C.block(j, 0, 2, n_ring_) -= Cpsi;
             C.block(0, j, n_ring_, 2) -= Cpsi.transpose();
-            C.topLeftCorner(n_ring_, n_ring_).noalias() += psi.transpose() * Cpsi;
+            psi_all.middleRows<2>(2 * s) = psi;
+            cpsi_all.middleRows<2>(2 * s) = Cpsi;
         }
         if (req.balls) {
             BallEval& e = (*req.balls)[s];
@@ -451,6 +459,9 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
                        us_o, ro.M,   ro.L,     ro.flags};
         }
     }
+    if (req.stiffness)
+        req.stiffness->topLeftCorner(n_ring_, n_ring_).noalias() += psi_all.transpose() * kpsi_all;
+    if (req.damping) req.damping->topLeftCorner(n_ring_, n_ring_).noalias() += psi_all.transpose() * cpsi_all;
 }
 
 Eigen::VectorXd BearingModel::external_force() const {

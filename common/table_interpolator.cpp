@@ -149,19 +149,13 @@ TableField::TableField(const EhlTable& t, const std::vector<double>& values,
     }
 }
 
-TableSample TableField::line_value(const Line& ln, double lnM, std::size_t, std::size_t, bool& ok) const {
-    TableSample s;
+TableField::LineSample TableField::line_value(const Line& ln, double lnM, bool& ok) const {
+    LineSample s;
     const std::size_t nM = lnM_.size();
     auto from_tail = [&](double a, double b) {
-        const double y = a + b * lnM;
-        if (kind_ == Kind::approach) {
-            const double pm = std::exp(y);
-            s.value = 1.0 - pm;
-            s.dlnM = -b * pm;
-        } else {
-            s.value = std::exp(y);
-            s.dlnM = b * s.value;
-        }
+        s.y = a + b * lnM;
+        s.dy = b;
+        s.log = true;
     };
     if (nM == 1 || lnM > lnM_[ln.last]) {
         if (!ln.upper_ok) {
@@ -197,18 +191,27 @@ TableSample TableField::line_value(const Line& ln, double lnM, std::size_t, std:
     }
     const HermiteSample h =
         hermite_segment(lnM_[j0], lnM_[j1], ln.y[j0], ln.y[j1], ln.slope[j0], ln.slope[j1], lnM);
-    if (kind_ == Kind::power) {
-        s.value = std::exp(h.value);
-        s.dlnM = h.derivative * s.value;
-    } else if (ln.log1m) {
-        const double pm = std::exp(h.value);
-        s.value = 1.0 - pm;
-        s.dlnM = -h.derivative * pm;
-    } else {
-        s.value = h.value;
-        s.dlnM = h.derivative;
-    }
+    s.y = h.value;
+    s.dy = h.derivative;
+    s.log = kind_ == Kind::power || ln.log1m;
     return s;
+}
+
+TableSample TableField::to_value(const LineSample& s) const {
+    TableSample v;
+    v.flags = s.flags;
+    if (!s.log) {
+        v.value = s.y;
+        v.dlnM = s.dy;
+    } else if (kind_ == Kind::power) {
+        v.value = std::exp(s.y);
+        v.dlnM = s.dy * v.value;
+    } else {
+        const double pm = std::exp(s.y);
+        v.value = 1.0 - pm;
+        v.dlnM = -s.dy * pm;
+    }
+    return v;
 }
 
 TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok_out) const {
@@ -255,7 +258,7 @@ TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok
     double acc = 0.0, dacc = 0.0;
     for (int u = 0; u < n_used; ++u) {
         bool ok = true;
-        const TableSample s = line_value(*used[u].line, lnM, used[u].ik, used[u].iL, ok);
+        const LineSample s = line_value(*used[u].line, lnM, ok);
         if (!ok) {
             if (!strict) {
                 *ok_out = false;
@@ -268,16 +271,14 @@ TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok
         }
         out.flags |= s.flags;
         const double w = used[u].w;
-        if (kind_ == Kind::power) {
-            acc += w * std::log(s.value);
-            dacc += w * s.dlnM / s.value;
-        } else if (all_log1m) {
-            const double pm = 1.0 - s.value;
-            acc += w * std::log(pm);
-            dacc += w * (-s.dlnM / pm);
+        if (kind_ == Kind::power || all_log1m) {
+            // every sample is in the log space already (ln C, ln(1 - Delta_inf))
+            acc += w * s.y;
+            dacc += w * s.dy;
         } else {
-            acc += w * s.value;
-            dacc += w * s.dlnM;
+            const TableSample v = to_value(s);
+            acc += w * v.value;
+            dacc += w * v.dlnM;
         }
     }
     if (kind_ == Kind::power) {
@@ -300,13 +301,18 @@ TableSample TableField::evaluate_partial(double M, double Lc, double lnk, bool* 
     std::size_t bad_k = 0, bad_L = 0; // the last line found unusable
     auto on_line = [&](std::size_t ik, std::size_t iL, SpaceValue& v) {
         bool ok = true;
-        const TableSample s = line_value(lines_[ik * L_.size() + iL], lnM, ik, iL, ok);
+        const LineSample ls = line_value(lines_[ik * L_.size() + iL], lnM, ok);
         if (!ok) {
             bad_k = ik;
             bad_L = iL;
             return false;
         }
-        v = {std::log(s.value), s.dlnM / s.value, s.flags};
+        if (ls.log && kind_ == Kind::power) {
+            v = {ls.y, ls.dy, ls.flags};
+        } else {
+            const TableSample s = to_value(ls);
+            v = {std::log(s.value), s.dlnM / s.value, s.flags};
+        }
         return true;
     };
     auto at_kappa = [&](std::size_t ik, SpaceValue& v) {

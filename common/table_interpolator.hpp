@@ -65,7 +65,16 @@ private:
         bool lower_ok = false, upper_ok = false;
         double lower_a = 0, lower_b = 0, upper_a = 0, upper_b = 0;
     };
-    TableSample line_value(const Line& line, double lnM, std::size_t ik, std::size_t iL, bool& ok) const;
+    /// A line's value at ln M in the space it is interpolated in: y = ln C (power), ln(1 - Delta_inf)
+    /// (approach, log = true: log1m lines and M tails) or Delta_inf (log = false); dy = dy/d ln M.
+    struct LineSample {
+        double y = 0.0, dy = 0.0;
+        bool log = false;
+        unsigned flags = 0;
+    };
+    LineSample line_value(const Line& line, double lnM, bool& ok) const;
+    /// The field value and d/d ln M of a line sample.
+    TableSample to_value(const LineSample& s) const;
     TableSample evaluate_impl(double M, double L, double kappa, bool* ok) const;
     TableSample evaluate_partial(double M, double Lc, double lnk, bool* ok) const;
 
