@@ -178,20 +178,26 @@ int LineRelaxer::sweep(Level& lv, const Physics& phys, const RelaxParams& prm) {
             for (int s = 0; s < 3; ++s)
                 ws[s] = (w[s] != 0.0) ? w[s] * ihx * rho[c - s] : 0.0;
             ws[0] += sq * rho[c];
-            // dL_i/dP at (i + o, j) for o in [-3, 3] (a0) and at (i + o, j -+ 1) for o in [-2, 2] (a1)
-            double a0[7], a1[5];
-            for (int o = -3; o <= 3; ++o) {
+            // dL_i/dP at (i + o, j) for o in [-3, 3] (a0) and at (i + o, j -+ 1) for o in [-2, 2] (a1); the
+            // outer a0 entries and a1 enter only the distributed patterns of Jacobi distributive columns
+            bool near_jd = false;
+            for (int d = -2; d <= 2; ++d)
+                near_jd = near_jd || (t + d >= 0 && t + d < m && jd_[t + d]);
+            double a0[7] = {}, a1[5] = {};
+            const int o_lo = near_jd ? -3 : -2, o_hi = near_jd ? 3 : 2;
+            for (int o = o_lo; o <= o_hi; ++o) {
                 double dw = 0.0;
                 for (int s = 0; s < 3; ++s)
                     dw += ws[s] * lv.k(-s - o, 0);
                 a0[o + 3] = -dw;
             }
-            for (int o = -2; o <= 2; ++o) {
-                double dw = 0.0;
-                for (int s = 0; s < 3; ++s)
-                    dw += ws[s] * lv.k(-s - o, 1);
-                a1[o + 2] = -dw;
-            }
+            if (near_jd)
+                for (int o = -2; o <= 2; ++o) {
+                    double dw = 0.0;
+                    for (int s = 0; s < 3; ++s)
+                        dw += ws[s] * lv.k(-s - o, 1);
+                    a1[o + 2] = -dw;
+                }
             for (int s = 0; s < 3; ++s)
                 if (i - s >= 1) a0[3 - s] -= (s == 0 ? w[0] * ihx + sq : w[s] * ihx) * drho[c - s] * H[c - s];
             a0[3] -= ihx2 * (ee + ew) + ihy2 * (en + es);
