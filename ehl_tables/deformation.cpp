@@ -180,9 +180,15 @@ void Deformation::apply(const double* P, double* D) {
     std::memset(static_cast<void*>(spec_ + (ny - 1) * hc), 0, (s0_ - ny + 1) * hc * sizeof(fftw_complex));
     fftw_execute_dft(static_cast<fftw_plan>(plan_col_fwd_), spec, spec);
     const std::size_t ncplx = static_cast<std::size_t>(s0_) * hc;
-    const std::complex<double>* ks = kernel_spec_.data();
-    for (std::size_t k = 0; k < ncplx; ++k)
-        spec_[k] *= ks[k];
+    // spectrum times kernel spectrum, written out: std::complex's operator*= guards against NaN results
+    // (Annex G), which keeps the loop from vectorising; the finite products are the same
+    const double* ks = reinterpret_cast<const double*>(kernel_spec_.data());
+    double* sp = reinterpret_cast<double*>(spec_);
+    for (std::size_t k = 0; k < ncplx; ++k) {
+        const double a = sp[2 * k], b = sp[2 * k + 1], c = ks[2 * k], d = ks[2 * k + 1];
+        sp[2 * k] = a * c - b * d;
+        sp[2 * k + 1] = a * d + b * c;
+    }
     fftw_execute_dft(static_cast<fftw_plan>(plan_col_bwd_), spec, spec);
     // inverse row pass only for the ny rows of D
     fftw_execute_dft_c2r(static_cast<fftw_plan>(plan_row_bwd_), spec, real_out_);
