@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -84,6 +86,68 @@ Eigen::Vector3d full_displacement(const std::vector<Eigen::VectorXd>& uc,
         u += Eigen::Vector3d(a(0) * c + b(0) * s, a(1) * s - b(1) * c, a(2) * c + b(2) * s);
     }
     return u;
+}
+
+/// Raceway interface functions of eqs 17-18 at axial raceway position z [m], from the section alone
+/// (independent of CmsRing): T_0..T_nc of zeta = z/z0 (u_r) followed by T_0..T_nc of rho (u_z), with
+/// rho = (r(z) - r_m)/r_h as documented in cms.hpp.
+Eigen::VectorXd interface_functions(const RingSection& s, int nc, double z) {
+    const double r_mid = 0.5 * (s.shoulder_radius() + s.groove_bottom_radius());
+    const double args[2] = {z / s.groove_half_width(),
+                            (s.raceway_radius(z) - r_mid) / (0.5 * s.groove_depth())};
+    Eigen::VectorXd t(2 * (nc + 1));
+    for (int c = 0; c < 2; ++c) {
+        const double x = std::clamp(args[c], -1.0, 1.0);
+        double* tc = t.data() + c * (nc + 1);
+        tc[0] = 1.0;
+        tc[1] = x;
+        for (int m = 2; m <= nc; ++m)
+            tc[m] = 2.0 * x * tc[m - 1] - tc[m - 2];
+    }
+    return t;
+}
+
+/// The point force F = (f_r, f_z) [N] at raceway position zc [m] expressed through the interface functions
+/// phi_k of interface_functions: the FE load vector of the raceway line load p(s) = sum_k lambda_k phi_k(s)
+/// (s the arc length across the groove, lambda_k [N/m]) whose work on every interface function, as the FE
+/// interpolates it from its raceway nodal values, equals the point force's, phi_k(zc) . F. With the harmonic
+/// loads f cos(n theta0), f sin(n theta0) for n = 0..N_f it is the truncated Fourier x Chebyshev
+/// distribution through which the CMS sees a point force at (theta0, zc): a smooth load, so the full model
+/// has no point-load singularity under it.
+Eigen::VectorXd interface_projected_load(const RingFe& fe, const RingSection& s, int nc, double zc,
+                                         const Eigen::Vector2d& F) {
+    const int nk = 2 * (nc + 1);
+    const RingMesh& mesh = fe.mesh();
+    const double rg = s.groove_radius;
+    // b_k = int N^T phi_k ds over the raceway: 6-point Gauss-Legendre in the arc angle on every edge.
+    constexpr std::array<double, 6> xg{-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
+                                       0.2386191860831969,  0.6612093864662645,  0.9324695142031521};
+    constexpr std::array<double, 6> wg{0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
+                                       0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(fe.dof_count(), nk);
+    for (const auto& e : mesh.raceway_edges) {
+        const double a0 = std::asin(mesh.nodes[e[0]].y() / rg), a1 = std::asin(mesh.nodes[e[2]].y() / rg);
+        for (std::size_t g = 0; g < xg.size(); ++g) {
+            const double z = rg * std::sin(0.5 * (a0 + a1) + 0.5 * (a1 - a0) * xg[g]);
+            const double w = 0.5 * (a1 - a0) * rg * wg[g];
+            const Eigen::VectorXd phi = interface_functions(s, nc, z);
+            const Eigen::VectorXd nr = fe.raceway_load(z, 1.0, 0.0), nz = fe.raceway_load(z, 0.0, 1.0);
+            for (int k = 0; k < nk; ++k)
+                B.col(k) += w * phi(k) * (k <= nc ? nr : nz);
+        }
+    }
+    // Raceway nodal values of the interface functions (the CMS constraint modes' interface displacements).
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(fe.dof_count(), nk);
+    for (int node : mesh.raceway_nodes) {
+        const Eigen::VectorXd phi = interface_functions(s, nc, mesh.nodes[node].y());
+        for (int k = 0; k < nk; ++k)
+            C(RingFe::dof(node, k <= nc ? Component::r : Component::z), k) = phi(k);
+    }
+    const Eigen::VectorXd phic = interface_functions(s, nc, zc);
+    Eigen::VectorXd g(nk);
+    for (int k = 0; k < nk; ++k)
+        g(k) = phic(k) * (k <= nc ? F.x() : F.y());
+    return B * (C.transpose() * B).partialPivLu().solve(g);
 }
 
 template <class F>
@@ -286,6 +350,90 @@ TEST(Cms, StaticPointLoadMatchesFullModelAwayFromTheLoad) {
     const double ur_full = full_displacement(uc, us, mid, th0 + pi)(0);
     const double ur_cms = md.cms.raceway_displacement(q, th0 + pi, 0.0)(0);
     EXPECT_NEAR(ur_cms / ur_full, 1.0, 0.03);
+}
+
+TEST(Cms, StaticLoadPointDeflectionMatchesFullModel) {
+    // Issue 4: static deflection under a point load at an arbitrary angle vs the full model, at the load
+    // point. A true point load on the full (Fourier x Q9) model is singular under the load, so the full model
+    // gets the load the CMS sees: the 100 N normal point force expressed through the CMS interface functions
+    // (interface_projected_load, harmonics 0..N_f, Chebyshev 0..N_c; its generalised forces equal the CMS's
+    // to round-off). Compared at the load point (theta0, z_c), z_c between FE raceway nodes: the raceway
+    // displacement (u_r, u_z) and the work-conjugate compliance f^T u (CMS: Q^T q = F . u(theta0, z_c)).
+    // Both models use inertia relief for the rigid modes.
+    const Model& md = model();
+    const RingSection& s = md.section;
+    const RingMesh& mesh = md.fe.mesh();
+    const int nf = md.cms.options().n_fourier, nc = md.cms.options().n_chebyshev;
+    const double spacing =
+        (mesh.nodes[mesh.raceway_nodes.back()].y() - mesh.nodes[mesh.raceway_nodes[0]].y()) /
+        static_cast<double>(mesh.raceway_nodes.size() - 1);
+    // Load-point displacement and compliance of the full model for the load f at (theta0, z_c), from
+    // harmonics 0..N_f: the harmonic loads f cos(n theta0), f sin(n theta0) give u_n cos, u_n sin, whose
+    // sum at theta0 is u_n.
+    auto full = [&](const Eigen::VectorXd& f, double zc) {
+        const Eigen::VectorXd nr = md.fe.raceway_load(zc, 1.0, 0.0), nz = md.fe.raceway_load(zc, 0.0, 1.0);
+        Eigen::Vector3d out = Eigen::Vector3d::Zero(); // (u_r, u_z, f^T u)
+        for (int n = 0; n <= nf; ++n) {
+            const Eigen::VectorXd u = full_static(md.fe, n, f);
+            out += Eigen::Vector3d(nr.dot(u), nz.dot(u), f.dot(u));
+        }
+        return out;
+    };
+    struct LoadCase {
+        double theta0;    ///< [rad]
+        double alpha_deg; ///< contact angle of the load point [deg]
+    };
+    double worst_u = 0.0, worst_c = 0.0;
+    for (const LoadCase lc : {LoadCase{0.7, 17.3}, LoadCase{2.345, -7.6}}) {
+        const double zc = s.raceway_z_at_angle(lc.alpha_deg * pi / 180.0);
+        double gap = INFINITY;
+        for (int node : mesh.raceway_nodes)
+            gap = std::min(gap, std::abs(mesh.nodes[node].y() - zc));
+        ASSERT_GT(gap, 0.2 * spacing) << "load point too close to a raceway node";
+        const Eigen::Vector2d F = -100.0 * s.raceway_normal(zc);
+        const Eigen::VectorXd f = interface_projected_load(md.fe, s, nc, zc, F);
+        Eigen::VectorXd Q = Eigen::VectorXd::Zero(md.cms.size());
+        md.cms.add_raceway_force(lc.theta0, zc, F, Q);
+        // The CMS sees the point force and the distributed load f alike.
+        Eigen::VectorXd Qf(md.cms.size());
+        for (const CmsBlock& b : md.cms.blocks()) {
+            const double a = b.harmonic * lc.theta0;
+            Qf.segment(b.offset, b.size) = (b.type == FourierType::cos ? std::cos(a) : std::sin(a)) *
+                                           (md.cms.basis(b.harmonic).transpose() * f);
+        }
+        EXPECT_LT((Qf - Q).norm(), 1e-9 * Q.norm());
+        const Eigen::VectorXd q = reduced_static(md.cms, Q);
+        const Eigen::Vector2d u_cms = md.cms.raceway_displacement(q, lc.theta0, zc);
+        const double c_cms = Q.dot(q);
+        const Eigen::Vector3d fu = full(f, zc);
+        const Eigen::Vector2d u_full = fu.head<2>();
+        const double e_u = (u_cms - u_full).norm() / u_full.norm(), e_c = c_cms / fu(2) - 1.0;
+        worst_u = std::max(worst_u, e_u);
+        worst_c = std::max(worst_c, std::abs(e_c));
+        std::printf("load point theta0 = %.3f rad, alpha = %.1f deg (%.2f node spacings off a node): u full "
+                    "(%.5f, %.5f) um, CMS (%.5f, %.5f) um, |error| %.2f %%; compliance full %.5g m/N, CMS "
+                    "%+.2f %%\n",
+                    lc.theta0, lc.alpha_deg, gap / spacing, 1e6 * u_full(0), 1e6 * u_full(1), 1e6 * u_cms(0),
+                    1e6 * u_cms(1), 100 * e_u, fu(2) / F.squaredNorm(), 100 * e_c);
+        EXPECT_LT(e_u, 0.03);
+        EXPECT_LT(std::abs(e_c), 0.03);
+
+        if (lc.theta0 != 0.7) continue;
+        // The comparison sees a reduction with too few constraint modes: N_f = 4 leaves out the interface
+        // functions of harmonics 5..8 that the load (and the full model) has.
+        CmsOptions coarse;
+        coarse.n_fourier = 4;
+        const CmsRing cms4(md.fe, s, coarse);
+        Eigen::VectorXd Q4 = Eigen::VectorXd::Zero(cms4.size());
+        cms4.add_raceway_force(lc.theta0, zc, F, Q4);
+        const Eigen::VectorXd q4 = reduced_static(cms4, Q4);
+        const double e4 = (cms4.raceway_displacement(q4, lc.theta0, zc) - u_full).norm() / u_full.norm();
+        std::printf("  with N_f = %d constraint harmonics: |error| %.2f %%, compliance %+.2f %%\n",
+                    coarse.n_fourier, 100 * e4, 100 * (Q4.dot(q4) / fu(2) - 1.0));
+        EXPECT_GT(e4, 0.03);
+    }
+    std::printf("worst load-point error: displacement %.2f %%, compliance %.2f %% (limit 3 %%)\n",
+                100 * worst_u, 100 * worst_c);
 }
 
 TEST(Cms, MovingLoadGivesSmoothResponse) {
