@@ -201,6 +201,7 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
                                   "Q_outer_nocf_N",
                                   "Q_dry_N",
                                   "axial_stiffness_N_per_m"};
+    std::vector<std::string> names;
     for (const auto& k : sw.keys) {
         std::string c = k;
         for (char& ch : c)
@@ -208,8 +209,12 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         cols.push_back("f_" + c + "_hz");
         cols.push_back("f_dry_" + c + "_hz");
         cols.push_back("ratio_" + c);
-        cols.push_back("mac_" + c);
+        names.push_back(c);
     }
+    // The MAC columns come last, after every frequency and ratio column, so that readers by column
+    // position of the layout without them keep working.
+    for (const auto& c : names)
+        cols.push_back("mac_" + c);
     common::Table t(cols);
     const std::size_t n = sw.points.size(), m = sw.keys.size();
     std::vector<double> speed, flub(n * m), fdry(n * m), mlub(n * m), mdry(n * m), mld(n * m), ai, ao, ain,
@@ -232,14 +237,15 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         for (std::size_t k = 0; k < m; ++k) {
             t.add(p.f_lubricated[k])
                 .add(p.f_dry[k])
-                .add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0)
-                .add(std::min({p.mac_lubricated[k], p.mac_dry[k], p.mac_lub_dry[k]}));
+                .add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0);
             flub[i * m + k] = p.f_lubricated[k];
             fdry[i * m + k] = p.f_dry[k];
             mlub[i * m + k] = p.mac_lubricated[k];
             mdry[i * m + k] = p.mac_dry[k];
             mld[i * m + k] = p.mac_lub_dry[k];
         }
+        for (std::size_t k = 0; k < m; ++k)
+            t.add(std::min({p.mac_lubricated[k], p.mac_dry[k], p.mac_lub_dry[k]}));
         speed.push_back(p.speed_rpm);
         ai.push_back(p.alpha_inner);
         ao.push_back(p.alpha_outer);

@@ -31,6 +31,7 @@ void write_modes(const std::filesystem::path& dir, const BearingConfig& cfg, con
                  const std::vector<BearingMode>& modes);
 
 /// sweep.csv and sweep.h5 (per speed: tracked frequencies lubricated and dry, contact angles and forces).
+/// sweep.csv columns: speed, angles, loads, stiffness; per mode f_, f_dry_, ratio_; then every mac_ last.
 void write_sweep(const std::filesystem::path& dir, const BearingConfig& cfg, const SweepResult& sweep);
 
 /// effective_config.toml.

@@ -1,11 +1,19 @@
 #include "bearing_sim/analysis.hpp"
 #include "bearing_sim/bearing_config.hpp"
 #include "bearing_sim/mode_tracking.hpp"
+#include "bearing_sim/results_io.hpp"
 #include "common/error.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
 
 using namespace bearing;
 
@@ -173,4 +181,77 @@ TEST(ModeTracking, UncertainTracksAreReported) {
     EXPECT_NE(w[1].find("'tilting 1' at 500 rpm: lubricated and dry shapes differ"), std::string::npos)
         << w[1];
     EXPECT_TRUE(uncertain_tracks(sw, 0.4).empty());
+}
+
+TEST(ModeTracking, SweepCsvPutsTheMacColumnsLast) {
+    // sweep.csv: the fixed columns, then per tracked mode f_<mode>_hz, f_dry_<mode>_hz, ratio_<mode> (the
+    // layout before the MACs were added, so readers by column position keep working), then every
+    // mac_<mode> (the smallest of the three MACs) at the end of the row.
+    const BearingConfig c =
+        load_bearing_config(std::string(EHLB_SOURCE_DIR) + "/configs/6202.toml", {"contact.model=ehl-fit"});
+    SweepResult sw;
+    sw.keys = {"tilting 1", "flexural in-plane 1"};
+    for (int i = 0; i < 2; ++i) {
+        SweepPoint p;
+        p.speed_rpm = 1000.0 * i;
+        p.f_lubricated = {900.0 + i, 12000.0 + i};
+        p.f_dry = {800.0, 12500.0};
+        p.mac_lubricated = {0.91, 0.97};
+        p.mac_dry = {0.93, 0.95};
+        p.mac_lub_dry = {0.92, 0.99};
+        p.label_lubricated = p.label_dry = {"tilting", "flexural in-plane"};
+        sw.points.push_back(p);
+    }
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("ehlb_sweep_csv_columns_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    write_sweep(dir, c, sw);
+    std::ifstream in(dir / "sweep.csv");
+    std::string line;
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');)
+            cells.push_back(cell);
+        rows.push_back(cells);
+    }
+    std::filesystem::remove_all(dir);
+    ASSERT_EQ(rows.size(), 3u);
+    const std::vector<std::string> fixed{"speed_rpm",
+                                         "alpha_inner_deg",
+                                         "alpha_outer_deg",
+                                         "alpha_inner_nocf_deg",
+                                         "alpha_outer_nocf_deg",
+                                         "alpha_dry_deg",
+                                         "Q_inner_N",
+                                         "Q_outer_N",
+                                         "Q_inner_nocf_N",
+                                         "Q_outer_nocf_N",
+                                         "Q_dry_N",
+                                         "axial_stiffness_N_per_m"};
+    std::vector<std::string> expected = fixed;
+    for (const std::string m : {"tilting_1", "flexural_in_plane_1"})
+        for (const std::string& col : {"f_" + m + "_hz", "f_dry_" + m + "_hz", "ratio_" + m})
+            expected.push_back(col);
+    expected.push_back("mac_tilting_1");
+    expected.push_back("mac_flexural_in_plane_1");
+    EXPECT_EQ(rows[0], expected);
+    // Every MAC column after every frequency and ratio column.
+    std::size_t first_mac = rows[0].size(), last_other = 0;
+    for (std::size_t i = 0; i < rows[0].size(); ++i) {
+        if (rows[0][i].rfind("mac_", 0) == 0)
+            first_mac = std::min(first_mac, i);
+        else
+            last_other = i;
+    }
+    EXPECT_GT(first_mac, last_other);
+    EXPECT_EQ(rows[0].size() - first_mac, sw.keys.size());
+    ASSERT_EQ(rows[2].size(), expected.size());
+    EXPECT_NEAR(std::stod(rows[2][12]), 901.0, 1e-9);                 // f_tilting_1_hz
+    EXPECT_NEAR(std::stod(rows[2][14]), 901.0 / 800.0, 1e-9);         // ratio_tilting_1
+    EXPECT_NEAR(std::stod(rows[2][rows[2].size() - 2]), 0.91, 1e-12); // mac_tilting_1
+    EXPECT_NEAR(std::stod(rows[2][rows[2].size() - 1]), 0.95, 1e-12); // mac_flexural_in_plane_1
 }
