@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace common {
@@ -39,7 +40,9 @@ SpringSolution solve_ehl_spring(double target, double m_coef, double k_hertz, co
         return d.value * c - target;
     };
     // Start: dry Hertz for a positive approach (the EHL contact is stiffer at equal approach, so the
-    // root lies above it); otherwise the load where the Hertzian approach equals |target|.
+    // root lies above it); otherwise the load where the Hertzian approach equals |target|. Newton in ln f
+    // from there; until the root is bracketed a step is limited to +-step (growing 1.5x per step, so a
+    // far root is bracketed geometrically), afterwards a step leaving the bracket is a bisection.
     const double dry = k_hertz * std::pow(std::fabs(target) > 0.0 ? std::fabs(target) : 1e-30, 1.5);
     double s = std::log(dry);
     double slope = 0.0;
@@ -47,36 +50,37 @@ SpringSolution solve_ehl_spring(double target, double m_coef, double k_hertz, co
     double g = residual(s, slope, M);
     double lo = -INFINITY;
     double hi = INFINITY;
-    // Bracket the root by geometric expansion.
     double step = 1.0;
-    for (int it = 0; it < 200 && g != 0.0; ++it) {
-        if (g < 0.0) {
-            lo = s;
-            if (hi < INFINITY) break;
-            s += step;
-        } else {
-            hi = s;
-            if (lo > -INFINITY) break;
-            s -= step;
-        }
-        step *= 1.5;
-        g = residual(s, slope, M);
-    }
-    if (!(lo > -INFINITY && hi < INFINITY) && g != 0.0)
-        throw Error("EHL spring: no load found for approach " + format_value(target));
     int iterations = 0;
-    for (; iterations < 100 && g != 0.0; ++iterations) {
+    bool converged = g == 0.0;
+    for (; iterations < 200 && !converged; ++iterations) {
         if (g < 0.0)
             lo = s;
         else
             hi = s;
-        double sn = (slope > 0.0) ? s - g / slope : 0.5 * (lo + hi);
-        if (!(sn > lo && sn < hi)) sn = 0.5 * (lo + hi);
+        const bool bracketed = lo > -INFINITY && hi < INFINITY;
+        double sn = (slope > 0.0 && std::isfinite(slope)) ? s - g / slope : NAN;
+        // converged when the Newton step is below 1e-14 in ln f: s is then the root to rounding (taking the
+        // step could round back onto the bracket end s and bisect away from the root)
+        if (std::fabs(sn - s) < 1e-14) {
+            converged = true;
+            break;
+        }
+        if (bracketed) {
+            if (!(sn > lo && sn < hi)) sn = 0.5 * (lo + hi);
+        } else {
+            // the residual rises with s: the root is above s where g < 0
+            const double dir = g < 0.0 ? 1.0 : -1.0;
+            if (!((sn - s) * dir > 0.0)) sn = s + dir * step;
+            sn = std::clamp(sn, s - step, s + step);
+            step *= 1.5;
+        }
         const double ds = sn - s;
         s = sn;
         g = residual(s, slope, M);
-        if (std::fabs(ds) < 1e-14 || hi - lo < 1e-14) break;
+        converged = g == 0.0 || std::fabs(ds) < 1e-14 || (bracketed && hi - lo < 1e-14);
     }
+    if (!converged) throw Error("EHL spring: no load found for approach " + format_value(target));
     const double f = std::exp(s);
     if (!(slope > 0.0) || !std::isfinite(f))
         throw Error("EHL spring: non-monotone Delta_inf at M = " + format_value(M));

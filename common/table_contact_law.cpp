@@ -47,12 +47,14 @@ ContactResponse TableContactLaw::evaluate(double delta, double delta_rate, doubl
     const double kappa = g_.kappa;
     const TableField& field = source_->delta_inf();
     unsigned flags = 0;
+    unsigned last_flags = 0; // flags of the last sample: the spring's solution is the last M evaluated
     auto source = [&](double M) {
         const TableSample s = field.evaluate(M, L, kappa);
+        last_flags = s.flags;
         return DeltaInfSample{s.value, s.dlnM};
     };
     const SpringSolution s = solve_ehl_spring(delta, unit.M, g_.k_hertz, source);
-    flags |= field.evaluate(s.M, L, kappa).flags;
+    flags |= last_flags;
     ContactResponse r;
     r.force = s.force;
     r.stiffness = s.stiffness;
