@@ -1,4 +1,5 @@
 #include "common/contact_law.hpp"
+#include "common/ehl_spring.hpp"
 #include "common/elliptic.hpp"
 #include "common/error.hpp"
 #include "common/moes.hpp"
@@ -136,6 +137,27 @@ TEST(ContactLaw, DimensionlessSpringEq10) {
                           (2 * h);
         EXPECT_NEAR(s.dI_dDelta, fd, 1e-6 * fd);
     }
+}
+
+TEST(ContactLaw, SpringInversionConvergesInFewEvaluations) {
+    // Dimensionless spring with Delta_inf = 1 - p M^q: Newton from the dry load converges quadratically; a
+    // converged iterate must not be bisected away (it once took ~50 evaluations when the last Newton step
+    // rounded onto the bracket end).
+    const double p = 2.0, q = -0.4;
+    int worst = 0;
+    for (double M : {5.0, 20.0, 72.0, 125.0, 213.0, 1000.0, 5000.0})
+        for (double I : {0.3, 0.9, 1.0, 1.1, 3.0}) {
+            const double d_inf = 1.0 - p * std::pow(M * I, q);
+            const double target = d_inf * std::cbrt(I * I);
+            int calls = 0;
+            const SpringSolution s = solve_ehl_spring(target, M, 1.0, [&](double m) {
+                ++calls;
+                return DeltaInfSample{1.0 - p * std::pow(m, q), -q * p * std::pow(m, q)};
+            });
+            EXPECT_NEAR(s.force, I, 1e-12 * I) << "M " << M << " I " << I;
+            worst = std::max(worst, calls);
+        }
+    EXPECT_LE(worst, 12);
 }
 
 TEST(ContactLaw, BadInputs) {
