@@ -200,3 +200,41 @@ TEST(EhlSteady, SteepBarusSpikeConverges) {
     EXPECT_LT(s.residual, 5e-5);
     EXPECT_NEAR(s.hc_moes / common::nijenbanning_central_film(M, L, 1.0), 1.0, 0.05);
 }
+
+// Strategy 6, continuation from lighter loads (M/2^k, ..., M/2, then M with the strategy-5 cycle), where the
+// direct start fails. No coarse case reaches it by itself: in a scan of about 70 cases on 33^2 and 65^2
+// (kappa 1, 0.22, 0.1, 0.05; L 0-25; M 60-5e4; Barus at L 15-25; 2026-12-16) every case where strategies
+// 1-5 fail is one the grid cannot resolve (negative film), and the continuation then fails as well. So the
+// direct start is made to fail with the solver's own settings: the fast cycle on a 5^2 coarsest grid
+// (coarse_grid 5, coarse_film_factor 100; the film rule would pick 33^2), which cannot carry the contact, and
+// no strategies 2-5 (robust_fallback = false). The continuation's cycle has its coarsest grid
+// min(max_coarse_grid, grid) and is not affected.
+TEST(EhlSteady, ContinuationFromLighterLoadsWhenTheDirectStartFails) {
+    SteadyProblem p = problem(100.0, 10.0, 1.0, 33);
+    p.coarse_grid = 5;
+    p.coarse_film_factor = 100.0;
+    p.robust_fallback = false;
+    SteadyProblem direct_only = p;
+    direct_only.continuation = false;
+    const SteadySolution d = solve_steady(direct_only);
+    ASSERT_FALSE(d.converged) << "the settings no longer make the direct start fail";
+    EXPECT_EQ(d.strategy, 1);
+    const SteadySolution c = solve_steady(p);
+    // reference: the same discrete problem solved directly with the default settings (fast V-cycle)
+    const SteadySolution r = solve_steady(problem(100.0, 10.0, 1.0, 33));
+    std::printf("continuation: strategy %d, %d rungs, %d cycles, Delta %.7f, hc %.6f; direct (default): "
+                "strategy %d, Delta %.7f, hc %.6f; |dDelta| %.2e, |dhc| %.2e\n",
+                c.strategy, c.continuation_steps, c.cycles, c.delta_inf, c.hc, r.strategy, r.delta_inf, r.hc,
+                std::fabs(c.delta_inf - r.delta_inf), std::fabs(c.hc - r.hc));
+    ASSERT_TRUE(c.converged) << c.reason;
+    ASSERT_TRUE(r.converged) << r.reason;
+    EXPECT_EQ(c.strategy, 6);
+    EXPECT_EQ(c.continuation_steps, 3); // M = 12.5, 25, 50
+    EXPECT_DOUBLE_EQ(c.M, 100.0);
+    EXPECT_GT(c.cycles, d.cycles); // the failed direct attempt and every rung are counted
+    EXPECT_LT(std::fabs(c.force_error), p.tol_force);
+    expect_finite(c);
+    // both are converged to |Delta change| < 1e-5 and |load residual| < 1e-5: they agree to a few 1e-5
+    EXPECT_NEAR(c.delta_inf, r.delta_inf, 2e-5);
+    EXPECT_NEAR(c.hc, r.hc, 2e-5);
+}

@@ -222,7 +222,8 @@ TEST(DampingFit, SpringFromSamplesReproducesTheFitSpring) {
 
 TEST(DampingFit, RecoversKnownDampingFromSyntheticData) {
     // data produced by the spring-damper model itself (eq 8 with the eq 10 spring, Newmark + Newton):
-    // the least-squares fit must return the C it was made with
+    // the least-squares fit must return the C it was made with. This checks the optimiser only (an error
+    // of the integrator would cancel); RecoversKnownDampingFromAnIndependentIntegrator checks the model
     const SolverSpring s = fit_spring(200.0, 10.0);
     const SpringFunction fn = [&](double D) { return s.force(D); };
     const double omega = 5.13, dt = 0.05, deq = s.equilibrium();
@@ -246,6 +247,112 @@ TEST(DampingFit, RecoversKnownDampingFromSyntheticData) {
     for (std::size_t n = 0; n < force.size(); ++n)
         force[n] = m.force[n] + 0.01 * m.velocity[n];
     EXPECT_NEAR(fit_damping(fn, omega, dt, m.delta, m.velocity, force).C, 0.01, 1e-7);
+}
+
+namespace {
+
+/// Eq 8, 1/Omega^2 Delta'' + C Delta' + I(Delta) = 1, by classical fourth-order Runge-Kutta with `sub`
+/// substeps per dT, sampled at T_n = n dT: a reference independent of the fit's Newmark integrator.
+ModelResponse integrate_spring_damper_rk4(const SpringFunction& spring, double omega, double C, double delta0,
+                                          double v0, double dt, int steps, int sub) {
+    const double w2 = omega * omega, h = dt / sub;
+    auto acc = [&](double D, double V) { return w2 * (1.0 - C * V - spring(D).I); };
+    ModelResponse r;
+    double D = delta0, V = v0;
+    for (int n = 0; n <= steps; ++n) {
+        r.delta.push_back(D);
+        r.velocity.push_back(V);
+        r.force.push_back(spring(D).I);
+        if (n == steps) break;
+        for (int k = 0; k < sub; ++k) {
+            const double k1d = V, k1v = acc(D, V);
+            const double k2d = V + 0.5 * h * k1v, k2v = acc(D + 0.5 * h * k1d, V + 0.5 * h * k1v);
+            const double k3d = V + 0.5 * h * k2v, k3v = acc(D + 0.5 * h * k2d, V + 0.5 * h * k2v);
+            const double k4d = V + h * k3v, k4v = acc(D + h * k3d, V + h * k3v);
+            D += h / 6.0 * (k1d + 2.0 * k2d + 2.0 * k3d + k4d);
+            V += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        }
+    }
+    return r;
+}
+
+/// Every `stride`-th sample of a response.
+ModelResponse every(const ModelResponse& m, int stride) {
+    ModelResponse r;
+    for (std::size_t n = 0; n < m.delta.size(); n += stride) {
+        r.delta.push_back(m.delta[n]);
+        r.velocity.push_back(m.velocity[n]);
+        r.force.push_back(m.force[n]);
+    }
+    return r;
+}
+
+/// Fits C to samples of an exact response of eq 8 (made with damping C, sampled at dT_min = 0.05/32 over
+/// T = 10) at dT = 0.05/2^j, j = 0..5. Newmark average acceleration is the trapezoidal rule, whose decay
+/// rate and frequency are off by (w_n dT)^2/4 and (w_n dT)^2/12 relative (w_n = Omega sqrt(dI/dDelta)); the
+/// least-squares C must therefore converge to C at second order. Required: at dT <= 0.0125 (w_n dT <= 0.08)
+/// |C_fit/C - 1| < (w_n dT)^2/4, and observed order 2 +- 0.2 between the two finest steps. At the coarser
+/// steps the phase error accumulated over the window (w_n T (w_n dT)^2/12: 0.57 rad at dT = 0.05) adds an
+/// O(dT^4) part that is only printed (the transient runs share Newmark and their time levels with the fit).
+void expect_fit_converges_at_second_order(const SpringFunction& fn, double omega, double C,
+                                          const ModelResponse& exact, const char* what) {
+    double err[6] = {0, 0, 0, 0, 0, 0};
+    for (int j = 0; j < 6; ++j) {
+        const double dt = 0.05 / (1 << j);
+        const ModelResponse m = every(exact, 32 >> j);
+        std::vector<double> force(m.delta.size());
+        for (std::size_t n = 0; n < force.size(); ++n)
+            force[n] = m.force[n] + C * m.velocity[n];
+        const DampingFit f = fit_damping(fn, omega, dt, m.delta, m.velocity, force);
+        err[j] = f.C / C - 1.0;
+        const double wdt = omega * std::sqrt(f.stiffness) * dt;
+        std::printf("%s, C = %.4f (zeta %.3f), dT = %.5f: C_fit = %.7f, relative error %+.2e, (w_n dT)^2/4 = "
+                    "%.2e\n",
+                    what, C, f.zeta, dt, f.C, err[j], 0.25 * wdt * wdt);
+        if (j >= 2) EXPECT_LT(std::fabs(err[j]), 0.25 * wdt * wdt) << what << ", dT " << dt;
+        EXPECT_NEAR(f.C_energy, C, 1e-3 * C) << what << ", dT " << dt; // trapezoidal energy balance
+    }
+    const double order = std::log2(err[4] / err[5]);
+    std::printf("  observed order between dT = 0.05/16 and 0.05/32: %.3f\n", order);
+    EXPECT_NEAR(order, 2.0, 0.2) << what;
+}
+
+} // namespace
+
+TEST(DampingFit, RecoversKnownDampingFromAnIndependentIntegrator) {
+    // data of eq 8 with the nonlinear eq 10 spring from RK4 (2 substeps of dT_min, its error checked
+    // against 4), fitted with the fit's Newmark model on coarser time levels
+    const SolverSpring s = fit_spring(200.0, 10.0);
+    const SpringFunction fn = [&](double D) { return s.force(D); };
+    const double omega = 5.13, deq = s.equilibrium(), dt_min = 0.05 / 32;
+    for (double C : {0.0066, 0.02}) {
+        const ModelResponse m = integrate_spring_damper_rk4(fn, omega, C, deq - 0.05, 0.0, dt_min, 6400, 2);
+        const ModelResponse m2 = integrate_spring_damper_rk4(fn, omega, C, deq - 0.05, 0.0, dt_min, 6400, 4);
+        double rk = 0.0;
+        for (std::size_t n = 0; n < m.delta.size(); ++n)
+            rk = std::max(rk, std::fabs(m.delta[n] - m2.delta[n]));
+        EXPECT_LT(rk, 1e-10) << "RK4 reference not converged";
+        expect_fit_converges_at_second_order(fn, omega, C, m, "RK4 data, eq 10 spring");
+    }
+}
+
+TEST(DampingFit, RecoversKnownDampingFromTheClosedFormOscillator) {
+    // linear spring I = 1 + k (Delta - Delta_eq): the exact damped oscillation, no integrator at all
+    const double omega = 5.13, k = 1.6, deq = 0.92, lift = 0.05, dt_min = 0.05 / 32;
+    const SpringFunction fn = [&](double D) { return common::DimensionlessSpring{1.0 + k * (D - deq), k}; };
+    for (double C : {0.0066, 0.02, 0.1}) {
+        const double wn = omega * std::sqrt(k), zeta = C * omega / (2.0 * std::sqrt(k));
+        const double wd = wn * std::sqrt(1.0 - zeta * zeta), a = zeta * wn;
+        ModelResponse m;
+        for (int n = 0; n <= 6400; ++n) {
+            const double t = n * dt_min, e = std::exp(-a * t);
+            const double x = -lift * e * (std::cos(wd * t) + a / wd * std::sin(wd * t));
+            m.delta.push_back(deq + x);
+            m.velocity.push_back(lift * e * (wd + a * a / wd) * std::sin(wd * t));
+            m.force.push_back(1.0 + k * x);
+        }
+        expect_fit_converges_at_second_order(fn, omega, C, m, "closed form, linear spring");
+    }
 }
 
 TEST(DampingFit, NewmarkModelWithoutDampingConservesEnergy) {
