@@ -1,10 +1,25 @@
 #!/usr/bin/env bash
 # Validation of the transient EHL solver and the damping values (issue 6): Figures 6-8 of the paper, the
 # numerical-error estimates (two grids, two time steps), elliptical contacts, the no-damping checks, grid and
-# time convergence of C, and the 129^2 benchmark.
-#   scripts/ehl_damping_validate.sh [all|fig7|fig8|fig6|kappa|checks|convergence|sensitivity|bench] ...
+# time convergence of C, the observed order of convergence of C, and the 129^2 benchmark.
+#   scripts/ehl_damping_validate.sh [all|fig7|fig8|fig6|kappa|checks|convergence|sensitivity|bench|order] ...
+#   scripts/ehl_damping_validate.sh --help
+# Sections:
+#   order  observed order of convergence of C (not part of `all`: ~18 min per Omega on the 2-vCPU VM):
+#          M = 200, L = 10, kappa = 1 with the settings of the table's damping jobs (configs/sweep_default.toml:
+#          lift 0.05, T_end 10, alpha_ref 1e-8), for each Omega of ORDER_OMEGA: grids 65, 129, 257 at the
+#          fixed 129^2 time step dT = dX_129 (the spatial series, as the estimator's coarse-grid run), grids
+#          65, 129, 257 at their own dT = dX (space and time refined together), and 129^2 at dT, dT/2, dT/4
+#          (the temporal series); observed orders p = log2((C1 - C2)/(C2 - C3)) in $OUT/order_summary.csv, the
+#          runs in $OUT/order.csv (scripts/ehl_damping_order.py). Runs are sequential; a run already in
+#          $OUT/order.jsonl (same arguments, converged) is not repeated.
 # Environment: EHL_TABLES (ehl_tables binary; default build/release), GRID (default 129), OUT (default
-#              results/ehl_damping), JOBS (parallel runs, default 1; use 1 for the benchmark).
+#              results/ehl_damping), JOBS (parallel runs, default 1; use 1 for the benchmark),
+#              ORDER_OMEGA (default "5.130199320647456 2.5"), ORDER_ALPHA_REF (default 1e-8, the table's),
+#              ORDER_SERIES (default "space time both"), ORDER_TIME_FACTORS (time steps of the temporal
+#              series as fractions of dT, default "0.5 0.25"; "0.5 0.25 0.125" adds dT/8), ORDER_ARGS (extra
+#              transient arguments of every order run, e.g. "--tol-force 2e-6 --tol-delta 2e-7" to check the
+#              iteration error; use another OUT for them).
 # Each run is `ehl_tables transient ... --json` exactly as printed; one JSON object per line in
 # $OUT/<section>.jsonl, HDF5 histories for the figures, PNG plots (scripts/ehl_plot_transient.py) and the
 # Markdown report $OUT/report.md (scripts/ehl_damping_report.py).
@@ -16,11 +31,17 @@ GRID="${GRID:-129}"
 OUT="${OUT:-$root/results/ehl_damping}"
 JOBS="${JOBS:-1}"
 PY=/usr/bin/python3
-[ -x "$EHL_TABLES" ] || { echo "ehl_damping_validate: no ehl_tables binary at $EHL_TABLES (build it or set EHL_TABLES)" >&2; exit 1; }
-mkdir -p "$OUT"
+case "${1:-}" in -h | --help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit 0 ;; esac
 sections=("$@")
 [ ${#sections[@]} -eq 0 ] && sections=(all)
+for s in "${sections[@]}"; do
+  case "$s" in all | fig7 | fig8 | fig6 | kappa | checks | convergence | sensitivity | bench | order) ;;
+  *) echo "ehl_damping_validate: unknown section '$s' (see --help)" >&2; exit 2 ;; esac
+done
+[ -x "$EHL_TABLES" ] || { echo "ehl_damping_validate: no ehl_tables binary at $EHL_TABLES (build it or set EHL_TABLES)" >&2; exit 1; }
+mkdir -p "$OUT"
 want() { for s in "${sections[@]}"; do [ "$s" = all ] || [ "$s" = "$1" ] && return 0; done; return 1; }
+want_only() { for s in "${sections[@]}"; do [ "$s" = "$1" ] && return 0; done; return 1; }
 
 # run_cases <section> : reads argument lines on stdin, runs `ehl_tables transient <args> --json`, one JSON per line
 run_cases() {
@@ -76,6 +97,37 @@ if want sensitivity; then # Figure 7 case: closure (alpha_ref of the table), fit
 fi
 if want bench; then # performance: one 129^2 case to T = 10 (target <= 60 s on one core)
   echo "--M 200 --L 10 --kappa 1 --omega 5.13 --grid 129 --lift 0.05 --t-end 10" | JOBS=1 run_cases bench
+fi
+if want_only order; then # observed order of convergence of C (space, time, both) at the table's settings
+  file="$OUT/order.jsonl"
+  touch "$file"
+  # order_run <series> <args>: one `ehl_tables transient <args> --json` unless already in $file (converged)
+  order_run() {
+    local series="$1" args="$2"
+    if $PY -c 'import json,sys; sys.exit(0 if any(d.get("args") == sys.argv[2] and d.get("converged") for d in map(json.loads, filter(str.strip, open(sys.argv[1])))) else 1)' "$file" "$args"; then
+      echo "   (done) ehl_tables transient $args --json"
+      return 0
+    fi
+    echo "   ehl_tables transient $args --json"
+    "$EHL_TABLES" transient $args --json 2>/dev/null |
+      $PY -c 'import json,sys; d=json.load(sys.stdin); d["args"]=sys.argv[1]; d["series"]=sys.argv[2]; print(json.dumps(d))' "$args" "$series" >> "$file" ||
+      echo "{\"failed_args\": \"$args\", \"series\": \"$series\"}" >> "$file"
+  }
+  echo "== order -> $file"
+  for om in ${ORDER_OMEGA:-5.130199320647456 2.5}; do
+    base="--M 200 --L 10 --kappa 1 --omega $om --lift 0.05 --t-end 10 --alpha-ref ${ORDER_ALPHA_REF:-1e-8}${ORDER_ARGS:+ $ORDER_ARGS}"
+    order_run base "$base --grid 129"
+    dx=$($PY -c 'import json,sys; print(repr([d for d in map(json.loads, filter(str.strip, open(sys.argv[1]))) if d.get("args") == sys.argv[2]][-1]["dx"]))' "$file" "$base --grid 129")
+    for series in ${ORDER_SERIES:-space time both}; do
+      case "$series" in
+      space) for n in 65 257; do order_run space "$base --grid $n --dt $dx"; done ;;
+      time) for f in ${ORDER_TIME_FACTORS:-0.5 0.25}; do order_run time "$base --grid 129 --dt $($PY -c "print(repr($dx*$f))")"; done ;;
+      both) for n in 65 257; do order_run both "$base --grid $n"; done ;;
+      *) echo "ehl_damping_validate: unknown ORDER_SERIES entry '$series'" >&2; exit 2 ;;
+      esac
+    done
+  done
+  $PY "$here/ehl_damping_order.py" "$file" "$OUT/order.csv" "$OUT/order_summary.csv"
 fi
 $PY "$here/ehl_damping_report.py" "$OUT" > "$OUT/report.md"
 echo "report: $OUT/report.md"

@@ -309,7 +309,9 @@ void expect_fit_converges_at_second_order(const SpringFunction& fn, double omega
         std::printf("%s, C = %.4f (zeta %.3f), dT = %.5f: C_fit = %.7f, relative error %+.2e, (w_n dT)^2/4 = "
                     "%.2e\n",
                     what, C, f.zeta, dt, f.C, err[j], 0.25 * wdt * wdt);
-        if (j >= 2) EXPECT_LT(std::fabs(err[j]), 0.25 * wdt * wdt) << what << ", dT " << dt;
+        if (j >= 2) {
+            EXPECT_LT(std::fabs(err[j]), 0.25 * wdt * wdt) << what << ", dT " << dt;
+        }
         EXPECT_NEAR(f.C_energy, C, 1e-3 * C) << what << ", dT " << dt; // trapezoidal energy balance
     }
     const double order = std::log2(err[4] / err[5]);
