@@ -393,6 +393,7 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         const Eigen::Vector2d b(0.5 * g.pitch_diameter + x(j), x(j + 1));
         const Eigen::Vector2d bd(xdot(j), xdot(j + 1));
         const auto& psi = psi_[s];
+        if (psi_all.size() != 0) psi_all.middleRows<2>(2 * s) = psi;
 
         // Inner contact: fixed groove centre.
         const Eigen::Vector2d gi = b - Eigen::Vector2d(r_ci_, 0.0);
@@ -436,7 +437,6 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
             K.block<2, 2>(j, j) += Ko;
             K.block(j, 0, 2, n_ring_) -= Kpsi;
             K.block(0, j, n_ring_, 2) -= Kpsi.transpose();
-            psi_all.middleRows<2>(2 * s) = psi;
             kpsi_all.middleRows<2>(2 * s) = Kpsi;
         }
         if (req.damping) {
@@ -447,7 +447,6 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
             C.block<2, 2>(j, j) += Co;
             C.block(j, 0, 2, n_ring_) -= Cpsi;
             C.block(0, j, n_ring_, 2) -= Cpsi.transpose();
-            psi_all.middleRows<2>(2 * s) = psi;
             cpsi_all.middleRows<2>(2 * s) = Cpsi;
         }
         if (req.balls) {

@@ -75,10 +75,9 @@ SpringSolution solve_ehl_spring(double target, double m_coef, double k_hertz, co
             sn = std::clamp(sn, s - step, s + step);
             step *= 1.5;
         }
-        const double ds = sn - s;
         s = sn;
         g = residual(s, slope, M);
-        converged = g == 0.0 || std::fabs(ds) < 1e-14 || (bracketed && hi - lo < 1e-14);
+        converged = g == 0.0 || (bracketed && hi - lo < 1e-14);
     }
     if (!converged) throw Error("EHL spring: no load found for approach " + format_value(target));
     const double f = std::exp(s);

@@ -4,6 +4,7 @@
 #include "common/error.hpp"
 #include "common/interpolation.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <span>
 
@@ -307,12 +308,8 @@ TableSample TableField::evaluate_partial(double M, double Lc, double lnk, bool* 
             bad_L = iL;
             return false;
         }
-        if (ls.log && kind_ == Kind::power) {
-            v = {ls.y, ls.dy, ls.flags};
-        } else {
-            const TableSample s = to_value(ls);
-            v = {std::log(s.value), s.dlnM / s.value, s.flags};
-        }
+        assert(ls.log); // partial stencils are Kind::power only (constructor): the sample is ln C already
+        v = {ls.y, ls.dy, ls.flags};
         return true;
     };
     auto at_kappa = [&](std::size_t ik, SpaceValue& v) {

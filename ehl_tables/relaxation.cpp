@@ -11,9 +11,7 @@ constexpr int bw = 7; // band storage width: columns r-2 .. r+4
 inline double& at(double* band, int r, int c) {
     return band[r * bw + (c - r + 2)];
 }
-} // namespace
 
-namespace {
 /// Elimination step t of solve_band (pivot search, row swap, elimination of rows t+1, t+2) when rows
 /// t .. t+2 and columns t .. t+4 all exist (t + 4 < m): fixed trip counts, the same arithmetic as the
 /// general step. Row r holds column c at band[r * bw + c - r + 2].
