@@ -106,6 +106,9 @@ const std::vector<EnvSetting>& env_settings() {
     static const std::vector<EnvSetting> v = {
         int_env("EHL_GAMMA", "gamma (1 = V-, 2 = W-cycle)", 1, 2, [](P& p) -> int& { return p.gamma; }),
         real_env("EHL_WGS", "relax.omega_gs", 1e-3, 1.5, [](P& p) -> double& { return p.relax.omega_gs; }),
+        real_env("EHL_WGS0", "omega_gs_start", 0.0, 1.5, [](P& p) -> double& { return p.omega_gs_start; }),
+        real_env("EHL_WSR", "omega_switch_ratio", 0.0, 10.0,
+                 [](P& p) -> double& { return p.omega_switch_ratio; }),
         real_env("EHL_WJD", "relax.omega_jd", 1e-3, 1.0, [](P& p) -> double& { return p.relax.omega_jd; }),
         real_env("EHL_XI", "relax.xi_threshold", 0.0, 1e6,
                  [](P& p) -> double& { return p.relax.xi_threshold; }),

@@ -6,7 +6,7 @@ namespace ehl {
 
 __attribute__((target_clones("avx2", "default"))) void
 lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P,
-                       const double* H, double* rho, double* drho, double* eps, int n) {
+                       const double* H, double* rho, double* drho, double* mob, double* eps, int n) {
     const bool roelands = lub.viscosity == common::ViscosityModel::roelands;
     const bool dh = lub.density == common::DensityModel::dowson_higginson;
     const double ab = lub.alpha_bar;
@@ -23,10 +23,11 @@ lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, co
         const double dr = dh ? ph * (cc - 1.0) * c1 / (den * den) : 0.0;
         const double le = roelands ? beta * (std::exp(z * std::log(1.0 + p * scale)) - 1.0) : ab * p;
         const double h = H[k] > 0.0 ? H[k] : 0.0;
-        const double e = r * h * h * h * std::exp(-(le < 700.0 ? le : 700.0)) * inv_lambda;
+        const double mb = le < 200.0 ? r * std::exp(-(le < 700.0 ? le : 700.0)) * inv_lambda : 0.0;
         rho[k] = r;
         drho[k] = dr;
-        eps[k] = le < 200.0 ? e : 0.0;
+        mob[k] = mb;
+        eps[k] = mb * (h * h * h);
     }
 }
 

@@ -7,9 +7,9 @@
 
 namespace ehl {
 
-/// rho[k], drho[k], eps[k] for k < n from P, H (eps uses max(H, 0); eta = exp(ln eta), underflow to 0
-/// instead of overflow of eta).
+/// rho[k], drho[k], mob[k] = rho/(eta lambda) and eps[k] = mob max(H, 0)^3 for k < n from P, H (eta = exp(ln
+/// eta), underflow to 0 instead of overflow of eta).
 void lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P,
-                            const double* H, double* rho, double* drho, double* eps, int n);
+                            const double* H, double* rho, double* drho, double* mob, double* eps, int n);
 
 } // namespace ehl

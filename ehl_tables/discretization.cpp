@@ -25,7 +25,7 @@ Physics make_physics(double M, double kappa, const common::ScaledLubricant& lub)
 
 Level::Level(const Grid& grid, const Physics& phys) : g(grid), def(grid, phys.kappa) {
     const int ny = g.ny, nx = g.nx;
-    for (Field* a : {&P, &H, &D, &hgeo, &rho, &drho, &eps, &f, &res, &phat, &pend, &psave})
+    for (Field* a : {&P, &H, &D, &hgeo, &rho, &drho, &eps, &mob, &f, &res, &phat, &pend, &psave})
         a->setZero(ny, nx);
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
@@ -60,7 +60,18 @@ void update_film(Level& lv) {
 
 void compute_coefficients(Level& lv, const Physics& phys) {
     lubricant_coefficients(phys.lub, 1.0 / phys.lambda, lv.P.data(), lv.H.data(), lv.rho.data(),
-                           lv.drho.data(), lv.eps.data(), lv.g.size());
+                           lv.drho.data(), lv.mob.data(), lv.eps.data(), lv.g.size());
+}
+
+void update_eps(Level& lv) {
+    const int n = lv.g.size();
+    const double* mob = lv.mob.data();
+    const double* H = lv.H.data();
+    double* eps = lv.eps.data();
+    for (int k = 0; k < n; ++k) {
+        const double h = H[k] > 0.0 ? H[k] : 0.0;
+        eps[k] = mob[k] * (h * h * h);
+    }
 }
 
 void compute_residual(Level& lv, const Physics& phys, bool complementarity) {

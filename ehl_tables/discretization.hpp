@@ -47,6 +47,7 @@ struct Level {
     Field rho;   ///< rho_bar [-]
     Field drho;  ///< d rho_bar/dP [-]
     Field eps;   ///< rho H^3/(eta lambda) at the nodes [-]
+    Field mob;   ///< rho/(eta lambda) at the nodes (eps = mob max(H, 0)^3) [-]
     Field f;     ///< FAS right-hand side of Reynolds (0 on the finest grid) [-]
     Field res;   ///< residual f - L(P) [-]
     Field phat;  ///< pressure injected from the finer grid at the start of a coarse-grid correction [-]
@@ -73,8 +74,12 @@ void compute_film(Level& lv);
 /// since the last compute_film (after a change of Delta or htau only).
 void update_film(Level& lv);
 
-/// rho, d rho/dP and eps at all nodes from the current P and H (eps uses max(H, 0)).
+/// rho, d rho/dP, mob and eps at all nodes from the current P and H (eps uses max(H, 0)).
 void compute_coefficients(Level& lv, const Physics& phys);
+
+/// eps = mob max(H, 0)^3 from the stored mob: valid while P is unchanged since the last
+/// compute_coefficients (after a change of H through Delta or htau only).
+void update_eps(Level& lv);
 
 /// Wedge upwind weights (c0, c1, c2) of node i: second order for i >= 2, first order at i = 1.
 inline std::array<double, 3> wedge_weights(int i) {

@@ -25,7 +25,7 @@ void FasSolver::refresh(Level& l) {
 
 void FasSolver::refresh_delta(Level& l) {
     update_film(l);
-    compute_coefficients(l, phys);
+    update_eps(l);
 }
 
 void FasSolver::sweep(Level& l) {
@@ -94,7 +94,8 @@ void FasSolver::cycle(int k) {
     c.htau.resize(c.g.ny, c.g.nx);
     inject(f.H, c.htau);
     c.htau -= c.H;
-    refresh_delta(c);
+    update_film(c);
+    compute_coefficients(c, phys);
     restrict_full_weighting(f.res, c.f);
     for (int j = 1; j < c.g.ny - 1; ++j)
         for (int i = 1; i < c.g.nx - 1; ++i)

@@ -43,7 +43,8 @@ public:
 
     /// H, rho, eps of a level from its P and Delta.
     void refresh(Level& l);
-    /// H, rho, eps after a change of Delta (or htau) only: reuses the stored deformation (no convolution).
+    /// H and eps after a change of Delta (or htau) only, P unchanged since the last refresh or sweep:
+    /// reuses the stored deformation and mobility (no convolution, no viscosity law).
     void refresh_delta(Level& l);
     /// One relaxation sweep (work counted in finest-grid sweeps).
     void sweep(Level& l);

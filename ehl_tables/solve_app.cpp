@@ -99,6 +99,7 @@ nlohmann::json summary_json(const SolveInputs& in, const SteadySolution& s) {
     j["work_units"] = s.work_units;
     j["continuation_steps"] = s.continuation_steps;
     j["strategy"] = s.strategy;
+    j["omega_switch_cycle"] = s.omega_switch_cycle;
     j["wall_s"] = s.wall_s;
     return j;
 }

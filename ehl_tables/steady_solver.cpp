@@ -54,6 +54,8 @@ void validate(const SteadyProblem& p) {
     common::require_range("delta_relax", p.delta_relax, 1e-4, 2.0);
     common::require_range("relax.omega_gs", p.relax.omega_gs, 1e-3, 1.5);
     common::require_range("relax.omega_jd", p.relax.omega_jd, 1e-3, 1.0);
+    if (p.omega_gs_start != 0.0) common::require_range("omega_gs_start", p.omega_gs_start, 1e-3, 1.5);
+    common::require_range("omega_switch_ratio", p.omega_switch_ratio, 1e-3, 1.0);
     common::require_range("relax.xi_threshold", p.relax.xi_threshold, 0.0, 1e6);
     if (p.domain) validate(*p.domain);
 }
@@ -267,14 +269,48 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
     std::string reason;
     std::vector<double> hist;
     bool stagnated = false;
+    bool omega_start = pb.omega_gs_start > 0.0;
+    if (omega_start) s.pb.relax.omega_gs = pb.omega_gs_start;
+    double res_prev = r0;
+    Field p_prev;
+    double delta_prev = 0.0;
     for (cyc = 1; cyc <= pb.max_cycles; ++cyc) {
         const double dold = t.delta;
+        bool rejected = false; // this cycle undone: no convergence test on the restored iterate
+        if (omega_start) {
+            p_prev = t.P;
+            delta_prev = t.delta;
+        }
         s.cycle(s.ntop());
         if (!pb.delta_in_cycle) s.delta_update(t);
         compute_residual(t, phys, true);
         res = mean_abs_residual(t);
         ferr = load_residual(t);
         dd = std::fabs(t.delta - dold);
+        if (omega_start && !(res < pb.omega_switch_ratio * res_prev)) {
+            // the factor falls back to relax.omega_gs; a cycle that raised the residual is undone (the
+            // iterate before it, a fresh secant for Delta)
+            omega_start = false;
+            s.pb.relax.omega_gs = pb.relax.omega_gs;
+            const double res_before = res;
+            if (!(res < res_prev)) {
+                rejected = true;
+                t.P = p_prev;
+                t.delta = delta_prev;
+                s.refresh(t);
+                s.reset_secant();
+                compute_residual(t, phys, true);
+                res = mean_abs_residual(t);
+                ferr = load_residual(t);
+                dd = 0.0;
+            }
+            out.omega_switch_cycle = rejected ? -cyc : cyc;
+            if (pb.trace)
+                std::fprintf(stderr, "cycle %d: residual ratio %.3f, %s; omega_gs %.3g from here\n", cyc,
+                             res_prev > 0.0 ? res_before / res_prev : 0.0, rejected ? "cycle undone" : "kept",
+                             pb.relax.omega_gs);
+        }
+        res_prev = res;
         if (pb.trace)
             std::fprintf(stderr, "cycle %d: res %.3e ferr %.3e delta %.8f dd %.3e wu %.1f\n", cyc, res, ferr,
                          t.delta, dd, s.work);
@@ -288,7 +324,7 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
             reason = "residual grew from " + common::format_value(r0) + " to " + common::format_value(res);
             break;
         }
-        if (res < pb.tol_residual && std::fabs(ferr) < pb.tol_force && dd < pb.tol_delta) {
+        if (!rejected && res < pb.tol_residual && std::fabs(ferr) < pb.tol_force && dd < pb.tol_delta) {
             status = SolveStatus::converged;
             break;
         }
@@ -366,13 +402,17 @@ SteadySolution solve_steady(const SteadyProblem& problem, const SteadySolution* 
     fast.max_coarse_grid = std::min(problem.fast_max_coarse_grid, problem.max_coarse_grid);
     SteadyProblem damped = fast;
     damped.relax.omega_gs = std::min(problem.relax.omega_gs, 0.4);
+    damped.omega_gs_start = 0.0; // the fallbacks keep their factors throughout
     SteadyProblem robust = problem;
+    robust.omega_gs_start = 0.0;
     robust.coarse_grid = std::min(problem.max_coarse_grid, problem.grid);
     robust.coarse_iterations = std::max(problem.coarse_iterations, 60);
     robust.gamma = 2;
     robust.relax.xi_threshold = problem.relax.xi_threshold / 3.0; // more Jacobi distributive nodes
     SteadyProblem heavy_fast = fast, heavy = robust;
     heavy_fast.relax = heavily_damped(fast.relax);
+    heavy_fast.omega_gs_start = 0.0;
+    heavy_fast.coarse_iterations = robust.coarse_iterations;
     heavy.relax = heavily_damped(robust.relax);
     const SteadyProblem* variants[5] = {&fast, &damped, &robust, &heavy_fast, &heavy};
     const int nvar = problem.robust_fallback ? 5 : 1;

@@ -52,7 +52,7 @@ struct SteadyProblem {
     int gamma = 1;               ///< cycle index: 1 = V-cycle, 2 = W-cycle [-]
     int pre_sweeps = 1;          ///< relaxation sweeps before the coarse-grid correction [-]
     int post_sweeps = 1;         ///< relaxation sweeps after it [-]
-    int coarse_iterations = 60;  ///< (relaxation + Delta update) passes on the coarsest grid [-]
+    int coarse_iterations = 20;  ///< (relaxation + Delta update) passes on the coarsest grid [-]
     double delta_relax = 0.1;    ///< under-relaxation of the Delta update on the coarsest grid [-]
     bool delta_in_cycle = false; ///< true: Delta updated on the coarsest grid inside the cycle (FAS);
                                  ///< false: outer secant update after each finest-grid cycle [-]
@@ -64,6 +64,11 @@ struct SteadyProblem {
     double line_search_growth = 1.0; ///< accepted growth of (mean |res| + |load residual|) [-]
     bool continuation = true;        ///< on failure, retry from lighter loads (smaller M) [-]
     RelaxParams relax;               ///< relaxation tuning
+    double omega_gs_start = 1.0;     ///< > 0: Gauss-Seidel factor of the fast attempt's finest-grid cycles
+                                     ///< until the first cycle that reduces the residual by less than
+                                     ///< omega_switch_ratio; from there relax.omega_gs (a cycle that raised
+                                     ///< the residual is undone first); 0: relax.omega_gs throughout [-]
+    double omega_switch_ratio = 0.8; ///< see omega_gs_start [-]
     bool trace = false;              ///< print one line per cycle to stderr (diagnostics)
 };
 
@@ -101,10 +106,13 @@ struct SteadySolution {
     int cycles = 0;             ///< finest-grid cycles after FMG, all attempts and rungs [-]
     double work_units = 0.0;    ///< relaxation work in finest-grid sweep equivalents, all attempts [-]
     int continuation_steps = 0; ///< lighter-load solves used before this one [-]
-    int strategy = 1;           ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 and 5: 1 and 3
-                                ///< heavily damped, 6 continuation in M [-]
-    double M = 0.0;             ///< load parameter of this solution [-]
-    double wall_s = 0.0;        ///< wall time [s]
+    int omega_switch_cycle = 0; ///< fast attempt (omega_gs_start): finest-grid cycle at which the
+                                ///< Gauss-Seidel factor fell back to relax.omega_gs, negative when that cycle
+                                ///< was undone; 0: no switch (or another strategy returned) [-]
+    int strategy = 1;    ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 and 5: 1 and 3
+                         ///< heavily damped, 6 continuation in M [-]
+    double M = 0.0;      ///< load parameter of this solution [-]
+    double wall_s = 0.0; ///< wall time [s]
 };
 
 /// H at X = Y = 0 of a film on grid g (centre row Y = 0; cubic Lagrange interpolation in X) [-].

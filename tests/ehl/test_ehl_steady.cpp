@@ -238,3 +238,42 @@ TEST(EhlSteady, ContinuationFromLighterLoadsWhenTheDirectStartFails) {
     EXPECT_NEAR(c.delta_inf, r.delta_inf, 2e-5);
     EXPECT_NEAR(c.hc, r.hc, 2e-5);
 }
+
+// The fast attempt starts the finest-grid cycles with Gauss-Seidel factor 1 (omega_gs_start) and falls back
+// to relax.omega_gs at the first cycle that reduces the residual by less than omega_switch_ratio. At the
+// benchmark case (257^2, M = 200, L = 10, kappa = 1) that takes 7 cycles against 12 with 0.6 throughout; the
+// solution is the same to the convergence tolerances.
+TEST(EhlSteady, FastGaussSeidelStartCutsCyclesAndKeepsTheSolution) {
+    SteadyProblem fast = problem(200.0, 10.0, 1.0, 257);
+    SteadyProblem fixed = fast;
+    fixed.omega_gs_start = 0.0;
+    const SteadySolution a = solve_steady(fast);
+    const SteadySolution b = solve_steady(fixed);
+    ASSERT_TRUE(a.converged) << a.reason;
+    ASSERT_TRUE(b.converged) << b.reason;
+    std::printf("257^2: cycles %d (start factor 1) vs %d (0.6 throughout), Delta %.7f vs %.7f\n", a.cycles,
+                b.cycles, a.delta_inf, b.delta_inf);
+    EXPECT_EQ(a.strategy, 1);
+    EXPECT_LE(a.cycles + 3, b.cycles);
+    EXPECT_NEAR(a.delta_inf, b.delta_inf, 2e-5);
+    EXPECT_NEAR(a.hc, b.hc, 2e-4 * b.hc);
+}
+
+// Where a cycle with factor 1 raises the residual (65^2, M = 200, L = 10, kappa = 0.22: the fifth finest-grid
+// cycle), that cycle is undone and the attempt goes on with relax.omega_gs: still strategy 1, the same
+// solution as with 0.6 throughout.
+TEST(EhlSteady, FastGaussSeidelStartUndoesACycleThatRaisesTheResidual) {
+    SteadyProblem fast = problem(200.0, 10.0, 0.22, 65);
+    fast.omega_switch_ratio = 1.0; // switch only on a rise (the undo path)
+    SteadyProblem fixed = fast;
+    fixed.omega_gs_start = 0.0;
+    const SteadySolution a = solve_steady(fast);
+    const SteadySolution b = solve_steady(fixed);
+    ASSERT_TRUE(a.converged) << a.reason;
+    ASSERT_TRUE(b.converged) << b.reason;
+    EXPECT_EQ(a.strategy, 1);
+    EXPECT_EQ(a.omega_switch_cycle, -5);
+    EXPECT_EQ(b.omega_switch_cycle, 0);
+    EXPECT_NEAR(a.delta_inf, b.delta_inf, 2e-5);
+    EXPECT_NEAR(a.hc, b.hc, 2e-4 * b.hc);
+}

@@ -76,6 +76,7 @@ TEST(EhlTransient, SteadySolutionIsAFixedPoint) {
     TransientProblem p = coarse_case(5.13, 1.0);
     p.lift = 0.0;
     p.tol_force = p.tol_force_steady = 1e-6; // tighter than the defaults: the bounds below are set by them
+    p.tol_residual_steady = 5e-6;
     const TransientResult r = run_transient(p);
     ASSERT_TRUE(r.converged) << r.reason;
     ASSERT_EQ(r.steps, 11);
