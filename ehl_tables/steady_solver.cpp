@@ -112,6 +112,9 @@ double centre_film(const Grid& g, const Field& H) {
 
 namespace {
 
+/// Load residual and Delta change per block of the coarsest FMG solve below which it stops [-].
+constexpr double fmg_coarse_tol = 1e-4;
+
 SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* start) {
     const SteadyProblem& pb = pb0;
     const auto t0 = Clock::now();
@@ -205,7 +208,17 @@ SteadySolution solve_direct(const SteadyProblem& pb0, const SteadySolution* star
         double m_stage = resolvable_load(c.g);
         s.phys = physics_for(m_stage);
         s.refresh(c);
-        s.coarse_solve(c, 4 * pb.coarse_iterations, true);
+        // 4 coarse_iterations sweeps, continued in blocks of coarse_iterations (up to 4
+        // max(coarse_iterations, 60)) while the load balance or Delta has not settled to fmg_coarse_tol:
+        // light loads (thick films) move Delta far from the estimate
+        const int fmg_max = 4 * std::max(pb.coarse_iterations, 60);
+        s.coarse_solve(c, 3 * pb.coarse_iterations, true);
+        for (int it = 3 * pb.coarse_iterations; it < fmg_max; it += pb.coarse_iterations) {
+            const double d0 = c.delta;
+            s.coarse_solve(c, pb.coarse_iterations, true);
+            if (std::fabs(load_residual(c)) < fmg_coarse_tol && std::fabs(c.delta - d0) < fmg_coarse_tol)
+                break;
+        }
         if (pb.trace) {
             compute_residual(c, phys, true);
             std::fprintf(stderr, "fmg coarsest (%d): res %.3e ferr %.3e delta %.6f hmin %.4g pmax %.4g\n",
