@@ -213,6 +213,8 @@ TEST(EhlSteady, ContinuationFromLighterLoadsWhenTheDirectStartFails) {
     SteadyProblem p = problem(100.0, 10.0, 1.0, 33);
     p.coarse_grid = 5;
     p.coarse_film_factor = 100.0;
+    p.coarse_iterations = 60; // with the default 20 and the fast Gauss-Seidel start the direct start converges
+    p.omega_gs_start = 0.0;
     p.robust_fallback = false;
     SteadyProblem direct_only = p;
     direct_only.continuation = false;
