@@ -99,6 +99,19 @@ TEST(EhlSteady, CentralFilmMatchesNijenbanningBarus) {
     EXPECT_NEAR(hc / ref, 1.0, 0.05) << "hc_moes " << hc << " formula " << ref;
 }
 
+// The narrow contact of the kappa = 0.05 fit, whose Delta_inf deviates from eqs 25-26 (README): its central
+// film, Barus + incompressible, Richardson-extrapolated from 65^2 and 129^2, within 5 % of the
+// Nijenbanning-Venner-Moes formula (measured -3.9 %; 257^2 alone: -4.1 %).
+TEST(EhlSteady, CentralFilmMatchesNijenbanningNarrowContact) {
+    const double M = 500.0, L = 10.0, kappa = 0.05;
+    const auto a = solve_steady(barus(M, L, kappa, 65));
+    const auto b = solve_steady(barus(M, L, kappa, 129));
+    ASSERT_TRUE(a.converged && b.converged) << a.reason << b.reason;
+    const double hc = b.hc_moes + (b.hc_moes - a.hc_moes) / 3.0;
+    const double ref = common::nijenbanning_central_film(M, L, common::radii_ratio_from_ellipticity(kappa));
+    EXPECT_NEAR(hc / ref, 1.0, 0.05) << "hc_moes " << hc << " formula " << ref;
+}
+
 TEST(EhlSteady, DeltaMatchesCorrectedFitCircular) {
     const auto s = solve_steady(problem(200.0, 10.0, 1.0, 129));
     ASSERT_TRUE(s.converged) << s.reason;
@@ -213,7 +226,8 @@ TEST(EhlSteady, ContinuationFromLighterLoadsWhenTheDirectStartFails) {
     SteadyProblem p = problem(100.0, 10.0, 1.0, 33);
     p.coarse_grid = 5;
     p.coarse_film_factor = 100.0;
-    p.coarse_iterations = 60; // with the default 20 and the fast Gauss-Seidel start the direct start converges
+    p.coarse_iterations =
+        60; // with the default 20 and the fast Gauss-Seidel start the direct start converges
     p.omega_gs_start = 0.0;
     p.robust_fallback = false;
     SteadyProblem direct_only = p;
