@@ -124,6 +124,14 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
 
     const std::vector<double> speeds = cfg.sweep.speeds();
     Eigen::VectorXd x_lub = s0.x, x_nocf = s0.x, x_dry = s0.x;
+    // previous equilibria of each branch: from the third speed on, Newton starts from the linear
+    // extrapolation of the last two (a failed start falls back to the default start, run_static_from)
+    Eigen::VectorXd p_lub = s0.x, p_nocf = s0.x, p_dry = s0.x;
+    const auto predict = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& prev, std::size_t i) {
+        if (i < 2) return Eigen::VectorXd(x);
+        const double r = (speeds[i] - speeds[i - 1]) / (speeds[i - 1] - speeds[i - 2]);
+        return Eigen::VectorXd(x + r * (x - prev));
+    };
     for (std::size_t i = 0; i < speeds.size(); ++i) {
         const auto t0 = std::chrono::steady_clock::now();
         SweepPoint p;
@@ -132,12 +140,14 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
         dry.set_speed(speeds[i]);
 
         lub.set_centrifugal(false);
-        const StaticResult sn = run_static_from(lub, x_nocf);
+        const StaticResult sn = run_static_from(lub, predict(x_nocf, p_nocf, i));
+        p_nocf = x_nocf;
         x_nocf = sn.x;
         means(sn, p.alpha_inner_nocf, p.alpha_outer_nocf, p.force_inner_nocf, p.force_outer_nocf);
 
         lub.set_centrifugal(cfg.operating.centrifugal);
-        const StaticResult sl = run_static_from(lub, x_lub);
+        const StaticResult sl = run_static_from(lub, predict(x_lub, p_lub, i));
+        p_lub = x_lub;
         x_lub = sl.x;
         means(sl, p.alpha_inner, p.alpha_outer, p.force_inner, p.force_outer);
         p.axial_stiffness = sl.axial_stiffness;
@@ -146,7 +156,8 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
         track_lub = tl.shapes;
         fill(tl, ml, ring_modes, p.f_lubricated, p.mac_lubricated, p.label_lubricated);
 
-        const StaticResult sd = run_static_from(dry, x_dry);
+        const StaticResult sd = run_static_from(dry, predict(x_dry, p_dry, i));
+        p_dry = x_dry;
         x_dry = sd.x;
         double ao, fo;
         means(sd, p.alpha_dry, ao, p.force_dry, fo);
