@@ -15,6 +15,20 @@ struct NewtonOutcome {
     double residual = 0.0;
 };
 
+/// Solves K x = b for the static tangent K: Cholesky when K is symmetric (to 1e-12 relative, as the
+/// contact forces derive from a potential) and positive definite, as near a stable equilibrium;
+/// partial-pivoting LU otherwise.
+Eigen::VectorXd solve_tangent(const Eigen::MatrixXd& K, const Eigen::VectorXd& b) {
+    if ((K - K.transpose()).lpNorm<Eigen::Infinity>() <= 1e-12 * K.lpNorm<Eigen::Infinity>()) {
+        const Eigen::LLT<Eigen::MatrixXd> llt(K);
+        if (llt.info() == Eigen::Success) {
+            Eigen::VectorXd x = llt.solve(b);
+            if (x.allFinite()) return x;
+        }
+    }
+    return K.partialPivLu().solve(b);
+}
+
 NewtonOutcome newton(const BearingModel& model, Eigen::VectorXd& x, const Eigen::VectorXd& f_ext,
                      double tol_f, const StaticOptions& o) {
     const int n = model.size();
@@ -27,7 +41,7 @@ NewtonOutcome newton(const BearingModel& model, Eigen::VectorXd& x, const Eigen:
     double rnorm = r.lpNorm<Eigen::Infinity>();
     for (int it = 0; it < o.max_newton; ++it) {
         if (!std::isfinite(rnorm)) break;
-        const Eigen::VectorXd dx = K.partialPivLu().solve(-r);
+        const Eigen::VectorXd dx = solve_tangent(K, -r);
         if (!dx.allFinite()) break;
         double step = 1.0;
         bool accepted = false;
@@ -134,7 +148,7 @@ StaticResult solve_static(BearingModel& model, const Eigen::VectorXd* start, con
     model.evaluate(x, Eigen::VectorXd::Zero(n), {nullptr, &K, nullptr, &res.balls});
     const Eigen::VectorXd& g = model.unit_axial_load();
     res.axial_displacement = g.dot(x);
-    const Eigen::VectorXd dx = K.partialPivLu().solve(g);
+    const Eigen::VectorXd dx = solve_tangent(K, g);
     res.axial_stiffness = dx.allFinite() && g.dot(dx) > 0 ? 1.0 / g.dot(dx) : 0.0;
     const auto rigid = model.ring().rigid_motions();
     const Eigen::MatrixXd& Mr = model.ring().mass();
