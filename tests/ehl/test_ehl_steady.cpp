@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <utility>
 
 using namespace ehl;
 
@@ -27,6 +28,12 @@ SteadyProblem barus(double M, double L, double kappa, int grid) {
     p.viscosity = common::ViscosityModel::barus;
     p.density = common::DensityModel::incompressible;
     return p;
+}
+/// The problem solved with its fast Gauss-Seidel start (omega_gs_start) and with relax.omega_gs throughout.
+std::pair<SteadySolution, SteadySolution> with_and_without_fast_start(const SteadyProblem& p) {
+    SteadyProblem fixed = p;
+    fixed.omega_gs_start = 0.0;
+    return {solve_steady(p), solve_steady(fixed)};
 }
 void expect_finite(const SteadySolution& s) {
     EXPECT_TRUE(s.P.allFinite());
@@ -260,11 +267,7 @@ TEST(EhlSteady, ContinuationFromLighterLoadsWhenTheDirectStartFails) {
 // benchmark case (257^2, M = 200, L = 10, kappa = 1) that takes 7 cycles against 12 with 0.6 throughout; the
 // solution is the same to the convergence tolerances.
 TEST(EhlSteady, FastGaussSeidelStartCutsCyclesAndKeepsTheSolution) {
-    SteadyProblem fast = problem(200.0, 10.0, 1.0, 257);
-    SteadyProblem fixed = fast;
-    fixed.omega_gs_start = 0.0;
-    const SteadySolution a = solve_steady(fast);
-    const SteadySolution b = solve_steady(fixed);
+    const auto [a, b] = with_and_without_fast_start(problem(200.0, 10.0, 1.0, 257));
     ASSERT_TRUE(a.converged) << a.reason;
     ASSERT_TRUE(b.converged) << b.reason;
     std::printf("257^2: cycles %d (start factor 1) vs %d (0.6 throughout), Delta %.7f vs %.7f\n", a.cycles,
@@ -279,12 +282,9 @@ TEST(EhlSteady, FastGaussSeidelStartCutsCyclesAndKeepsTheSolution) {
 // cycle), that cycle is undone and the attempt goes on with relax.omega_gs: still strategy 1, the same
 // solution as with 0.6 throughout.
 TEST(EhlSteady, FastGaussSeidelStartUndoesACycleThatRaisesTheResidual) {
-    SteadyProblem fast = problem(200.0, 10.0, 0.22, 65);
-    fast.omega_switch_ratio = 1.0; // switch only on a rise (the undo path)
-    SteadyProblem fixed = fast;
-    fixed.omega_gs_start = 0.0;
-    const SteadySolution a = solve_steady(fast);
-    const SteadySolution b = solve_steady(fixed);
+    SteadyProblem p = problem(200.0, 10.0, 0.22, 65);
+    p.omega_switch_ratio = 1.0; // switch only on a rise (the undo path)
+    const auto [a, b] = with_and_without_fast_start(p);
     ASSERT_TRUE(a.converged) << a.reason;
     ASSERT_TRUE(b.converged) << b.reason;
     EXPECT_EQ(a.strategy, 1);
