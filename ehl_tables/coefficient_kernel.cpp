@@ -5,8 +5,8 @@
 namespace ehl {
 
 __attribute__((target_clones("avx2", "default"))) void
-lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P,
-                       const double* H, double* rho, double* drho, double* mob, double* eps, int n) {
+lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P, double* rho,
+                       double* drho, double* mob, int n) {
     const bool roelands = lub.viscosity == common::ViscosityModel::roelands;
     const bool dh = lub.density == common::DensityModel::dowson_higginson;
     const double ab = lub.alpha_bar;
@@ -22,12 +22,10 @@ lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, co
         const double r = dh ? (c1 + cc * pd) / den : 1.0;
         const double dr = dh ? ph * (cc - 1.0) * c1 / (den * den) : 0.0;
         const double le = roelands ? beta * (std::exp(z * std::log(1.0 + p * scale)) - 1.0) : ab * p;
-        const double h = H[k] > 0.0 ? H[k] : 0.0;
         const double mb = le < 200.0 ? r * std::exp(-(le < 700.0 ? le : 700.0)) * inv_lambda : 0.0;
         rho[k] = r;
         drho[k] = dr;
         mob[k] = mb;
-        eps[k] = mb * (h * h * h);
     }
 }
 

@@ -7,9 +7,9 @@
 
 namespace ehl {
 
-/// rho[k], drho[k], mob[k] = rho/(eta lambda) and eps[k] = mob max(H, 0)^3 for k < n from P, H (eta = exp(ln
-/// eta), underflow to 0 instead of overflow of eta).
+/// rho[k], drho[k] and the mobility mob[k] = rho/(eta lambda) for k < n from P (eta = exp(ln eta), underflow
+/// to 0 instead of overflow of eta; eps = mob max(H, 0)^3 is formed by update_eps, discretization.hpp).
 void lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P,
-                            const double* H, double* rho, double* drho, double* mob, double* eps, int n);
+                            double* rho, double* drho, double* mob, int n);
 
 } // namespace ehl

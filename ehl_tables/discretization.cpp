@@ -59,8 +59,9 @@ void update_film(Level& lv) {
 }
 
 void compute_coefficients(Level& lv, const Physics& phys) {
-    lubricant_coefficients(phys.lub, 1.0 / phys.lambda, lv.P.data(), lv.H.data(), lv.rho.data(),
-                           lv.drho.data(), lv.mob.data(), lv.eps.data(), lv.g.size());
+    lubricant_coefficients(phys.lub, 1.0 / phys.lambda, lv.P.data(), lv.rho.data(), lv.drho.data(),
+                           lv.mob.data(), lv.g.size());
+    update_eps(lv);
 }
 
 void update_eps(Level& lv) {
