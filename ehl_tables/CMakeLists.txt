@@ -10,6 +10,7 @@ add_library(ehl
   steady_solver.cpp
   transient_solver.cpp
   damping_fit.cpp
+  contact_impedance.cpp
   heap_policy.cpp)
 # exp/log of the lubricant laws vectorised through the SIMD math library (finite inputs by contract)
 set_source_files_properties(coefficient_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
@@ -27,5 +28,6 @@ add_library(ehl_sweep sweep_mpi.cpp)
 target_link_libraries(ehl_sweep PUBLIC ehl MPI::MPI_CXX ehlb::options)
 
 # ehl_tables: command line (`ehl_tables solve | sweep | info | fit`).
-add_executable(ehl_tables main.cpp solve_app.cpp table_app.cpp transient_app.cpp json_attributes.cpp)
+add_executable(ehl_tables main.cpp solve_app.cpp table_app.cpp transient_app.cpp impedance_app.cpp
+  json_attributes.cpp)
 target_link_libraries(ehl_tables PRIVATE ehl ehl_sweep common CLI11::CLI11 nlohmann_json::nlohmann_json ehlb::options)

@@ -5,6 +5,7 @@
 #include "common/hdf5_file.hpp"
 #include "common/output.hpp"
 #include "common/version.hpp"
+#include "ehl_tables/impedance_app.hpp"
 #include "ehl_tables/json_attributes.hpp"
 #include "ehl_tables/steady_solver.hpp"
 #include "ehl_tables/table_app.hpp"
@@ -243,6 +244,7 @@ int run_ehl_tables(int argc, char** argv) {
         solve_schema().describe());
     TableCommands tables(app);
     TransientCommand transient(app);
+    ImpedanceCommand impedance(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -250,6 +252,7 @@ int run_ehl_tables(int argc, char** argv) {
     }
     if (const int rc = tables.run(argc, argv); rc >= 0) return rc;
     if (const int rc = transient.run(); rc >= 0) return rc;
+    if (const int rc = impedance.run(); rc >= 0) return rc;
     return run_solve(in, sub);
 }
 

@@ -50,11 +50,14 @@ struct StepState {
 
 /// Cycles on the finest level until the tolerances are met. With update_delta the load equation
 /// (force_rhs, delta_coef of the level) closes Delta by the secant update; else Delta stays fixed and the
-/// load equation is not enforced. Returns the cycles used (negative if not converged).
+/// load equation is not enforced (with force_settled, the contact force must then change by less than
+/// tol_force over the last cycle). Returns the cycles used (negative if not converged).
 int iterate(FasSolver& fs, bool update_delta, double tol_res, double tol_force, double tol_delta,
-            int max_cycles, StepState& st, bool trace = false, double delta_weight = 1.0) {
+            int max_cycles, StepState& st, bool trace = false, double delta_weight = 1.0,
+            bool force_settled = false) {
     Level& t = fs.top();
     fs.reset_secant();
+    double fold = load_integral(t);
     for (int c = 1; c <= max_cycles; ++c) {
         const double dold = t.delta;
         fs.cycle(fs.ntop());
@@ -74,7 +77,11 @@ int iterate(FasSolver& fs, bool update_delta, double tol_res, double tol_force, 
                          c, st.res, st.ferr, t.delta, st.dd, mx, static_cast<long>(mi), static_cast<long>(mj),
                          t.P(mj, mi), t.H(mj, mi));
         }
-        const bool force_ok = !update_delta || std::fabs(st.ferr) < tol_force;
+        const double f = load_integral(t);
+        const bool force_ok = update_delta    ? std::fabs(st.ferr) < tol_force
+                              : force_settled ? std::fabs(f - fold) < tol_force
+                                              : true;
+        fold = f;
         if (st.res < tol_res && force_ok && st.dd * delta_weight < tol_delta) return c;
     }
     return -max_cycles;
@@ -105,6 +112,15 @@ void validate(const TransientProblem& p) {
     common::require_positive("tol_delta_steady", p.tol_delta_steady);
     for (double t : p.snapshot_times)
         common::require_range("snapshot time", t, 0.0, p.t_end);
+    if (p.forced_amplitude != 0.0) {
+        common::require_range("forced_amplitude", p.forced_amplitude, -0.5, 0.5);
+        common::require_range("forced_w", p.forced_w, 1e-3, 1e3);
+        if (p.lift != 0.0 || p.velocity != 0.0)
+            throw common::Error(
+                "forced oscillation (forced_amplitude = " + common::format_value(p.forced_amplitude) +
+                ") starts from equilibrium: lift and velocity must be 0, got lift = " +
+                common::format_value(p.lift) + ", velocity = " + common::format_value(p.velocity));
+    }
 }
 
 SteadySolution solve_steady_tight(const SteadyProblem& problem, double tol_residual, double tol_force,
@@ -200,11 +216,13 @@ TransientResult run_transient(const TransientProblem& pb) {
         }
     }
     out.steady = std::move(s);
+    const bool forced = pb.forced_amplitude != 0.0;
+    const double fa = pb.forced_amplitude, fw = pb.forced_w;
     out.delta0 = t.delta;
-    out.velocity0 = pb.velocity;
+    out.velocity0 = forced ? fa * fw : pb.velocity;
     out.force0 = load_integral(t);
     const double w2 = pb.omega * pb.omega;
-    double D = t.delta, V = pb.velocity, A = w2 * (1.0 - out.force0);
+    double D = t.delta, V = out.velocity0, A = forced ? 0.0 : w2 * (1.0 - out.force0);
     TransientHistory& h = out.history;
     auto record = [&](double T, int cycles, double res, double ferr) {
         h.T.push_back(T);
@@ -244,7 +262,7 @@ TransientResult run_transient(const TransientProblem& pb) {
     const double work0 = fs.work;
     out.converged = true;
     for (int n = 1; n <= nsteps; ++n) {
-        const bool bdf1 = n == 1 && pb.velocity != 0.0; // moving start: no consistent history before T = 0
+        const bool bdf1 = n == 1 && out.velocity0 != 0.0; // moving start: no consistent history before T = 0
         if (pb.squeeze) {
             t.squeeze_coef = (bdf1 ? 1.0 : 1.5) / dt;
             t.squeeze_src = bdf1 ? Field(-q1 / dt) : Field(-(2.0 * q1 - 0.5 * q2) / dt);
@@ -253,9 +271,15 @@ TransientResult run_transient(const TransientProblem& pb) {
             t.squeeze_src.resize(0, 0);
         }
         const double dpred = D + dt * V + 0.25 * dt * dt * A; // Newmark predictor (beta = 1/4)
-        t.delta_coef = 4.0 / (w2 * dt * dt);
-        t.force_rhs = 1.0 + t.delta_coef * dpred;
-        t.delta = D + dt * V + 0.5 * dt * dt * A; // guess: acceleration unchanged
+        if (forced) {
+            t.delta_coef = 0.0;
+            t.force_rhs = 1.0;
+            t.delta = out.delta_inf + fa * std::sin(fw * n * dt);
+        } else {
+            t.delta_coef = 4.0 / (w2 * dt * dt);
+            t.force_rhs = 1.0 + t.delta_coef * dpred;
+            t.delta = D + dt * V + 0.5 * dt * dt * A; // guess: acceleration unchanged
+        }
         if (n >= 2) t.P = (2.0 * p1 - p2).max(0.0);
         fs.refresh(t);
         if (pb.trace) std::fprintf(stderr, "step %d (T = %.4f):\n", n, n * dt);
@@ -263,8 +287,8 @@ TransientResult run_transient(const TransientProblem& pb) {
         // the force it stands for, (delta_coef + dry stiffness 1.5) * |change|
         const double dguess = t.delta;
         if (n >= 2) pguess = t.P;
-        int c = iterate(fs, true, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
-                        pb.trace, t.delta_coef + 1.5);
+        int c = iterate(fs, !forced, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
+                        pb.trace, t.delta_coef + 1.5, forced);
         out.total_cycles += std::abs(c);
         // a step that does not converge is repeated from the same guess with damped Gauss-Seidel (0.6, then
         // 0.4, then 0.3 with Jacobi distributive 0.2: the steady solver's values), which is then kept for
@@ -280,8 +304,8 @@ TransientResult run_transient(const TransientProblem& pb) {
             if (pb.trace)
                 std::fprintf(stderr, "step %d repeated with omega_gs = %g, omega_jd = %g\n", n, w,
                              fs.pb.relax.omega_jd);
-            c = iterate(fs, true, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
-                        pb.trace, t.delta_coef + 1.5);
+            c = iterate(fs, !forced, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
+                        pb.trace, t.delta_coef + 1.5, forced);
             out.total_cycles += std::abs(c);
         }
         if (!st.finite) {
@@ -300,12 +324,17 @@ TransientResult run_transient(const TransientProblem& pb) {
             out.converged = false;
         }
         const double Dn = t.delta;
-        const double An = 4.0 * (Dn - dpred) / (dt * dt);
-        V += 0.5 * dt * (A + An);
-        A = An;
+        if (forced) {
+            V = fa * fw * std::cos(fw * n * dt);
+            A = -fa * fw * fw * std::sin(fw * n * dt);
+        } else {
+            const double An = 4.0 * (Dn - dpred) / (dt * dt);
+            V += 0.5 * dt * (A + An);
+            A = An;
+        }
         D = Dn;
         out.steps = n;
-        record(n * dt, std::abs(c), st.res, st.ferr);
+        record(n * dt, std::abs(c), st.res, forced ? 0.0 : st.ferr); // forced: no load equation
         snapshot(n);
         q2 = q1;
         q1 = t.rho * t.H;
@@ -322,6 +351,60 @@ TransientResult run_transient(const TransientProblem& pb) {
     out.wall_s = seconds_since(t0);
     out.cpu_s = thread_cpu_s() - c0;
     out.steps_cpu_s = thread_cpu_s() - c1;
+    return out;
+}
+
+LowFrequencyResponse low_frequency_response(const TransientProblem& pb, double eps, double velocity) {
+    validate(pb);
+    common::require_range("eps", eps, 1e-6, 0.1);
+    common::require_range("velocity", velocity, 1e-6, 1.0);
+    LowFrequencyResponse out;
+    const SteadySolution s =
+        solve_steady_tight(pb.steady, pb.tol_residual_steady, pb.tol_force_steady, pb.tol_delta_steady);
+    if (!s.converged) {
+        out.reason = "steady start not converged: " + s.reason;
+        return out;
+    }
+    out.delta_inf = s.delta_inf;
+    const Physics phys = physics_of(pb.steady);
+    FasSolver fs(cycle_params(pb.steady, s.coarse_grid, pb.coarse_iterations), phys,
+                 make_grid(s.domain, s.grid));
+    Level& t = fs.top();
+    t.force_rhs = 1.0;
+    t.delta_coef = 0.0;
+    // a held film (Delta fixed) with the given squeeze source, from the equilibrium pressure; force change
+    // per cycle an order below the steady force tolerance (the differences below are ~1e-3)
+    auto held = [&](double delta, const Field* src, const char* what) {
+        t.P = s.P;
+        t.delta = delta;
+        t.squeeze_coef = 0.0;
+        if (src)
+            t.squeeze_src = *src;
+        else
+            t.squeeze_src.resize(0, 0);
+        fs.refresh(t);
+        StepState st;
+        const int c = iterate(fs, false, pb.tol_residual_steady, 0.1 * pb.tol_force_steady,
+                              pb.tol_delta_steady, 4 * pb.max_cycles_per_step, st, false, 1.0, true);
+        if (c < 0 && out.reason.empty())
+            out.reason = std::string(what) + " not converged: residual " + common::format_value(st.res);
+        return c >= 0;
+    };
+    bool ok = held(s.delta_inf + eps, nullptr, "held film at Delta_inf + eps");
+    const double fp = load_integral(t);
+    const Field qp = t.rho * t.H;
+    ok = held(s.delta_inf - eps, nullptr, "held film at Delta_inf - eps") && ok;
+    const double fm = load_integral(t);
+    const Field dq = (qp - t.rho * t.H) / (2.0 * eps); // d(rho H)/dDelta, quasi-static
+    out.k0 = (fp - fm) / (2.0 * eps);
+    Field src = velocity * dq;
+    ok = held(s.delta_inf, &src, "squeeze source +V") && ok;
+    const double vp = load_integral(t);
+    src = -velocity * dq;
+    ok = held(s.delta_inf, &src, "squeeze source -V") && ok;
+    const double vm = load_integral(t);
+    out.C0 = (vp - vm) / (2.0 * velocity);
+    out.converged = ok;
     return out;
 }
 

@@ -12,7 +12,9 @@
 /// Delta_0 = Delta_inf - lift until the film is steady (Reynolds solved at fixed Delta_0; the contact
 /// force there is the EHL spring force I(Delta_0)) and lets it go at rest; a velocity release starts
 /// from the equilibrium film with dDelta/dT = velocity. Both together: held at Delta_0, released with
-/// the velocity. MPI-free, no I/O.
+/// the velocity. Forced oscillation: Delta(T) = Delta_inf + A sin(w T) is prescribed (no equation of
+/// motion; Reynolds solved at the given Delta each step), the contact force is the response.
+/// MPI-free, no I/O.
 
 #include "ehl_tables/grid.hpp"
 #include "ehl_tables/steady_solver.hpp"
@@ -33,12 +35,15 @@ struct TransientProblem {
     double velocity = 0.0;            ///< dDelta/dT at release [-]
     double t_end = 10.0;              ///< end time T [-]
     double dt = 0.0;                  ///< time step dT [-]; 0 = mesh size dX of the finest grid
-    bool squeeze = true;              ///< false: quasi-static check (no d(rho H)/dT: the force is then a
-                                      ///< function of Delta only, so the run has no physical damping)
-    int max_cycles_per_step = 40;     ///< FAS cycles per time step before the step counts as unconverged [-]
-    double tol_residual = 1e-3; ///< per step: mean |Reynolds residual| [-] (dominated by the free-boundary
-                                ///< nodes; C changes by < 0.1 % between 1e-2 and 1e-4 at M = 200, L = 10)
-    double tol_force = 1e-5;    ///< per step: |load-equation residual| [-] (the FAS cycles stagnate at
+    double forced_amplitude = 0.0; ///< != 0: prescribed motion Delta(T) = Delta_inf + A sin(w T) in place of
+                                   ///< the equation of motion (forced oscillation; lift and velocity 0) [-]
+    double forced_w = 0.0;         ///< angular frequency w of the prescribed motion [1/unit T]
+    bool squeeze = true;           ///< false: quasi-static check (no d(rho H)/dT: the force is then a
+                                   ///< function of Delta only, so the run has no physical damping)
+    int max_cycles_per_step = 40;  ///< FAS cycles per time step before the step counts as unconverged [-]
+    double tol_residual = 1e-3;    ///< per step: mean |Reynolds residual| [-] (dominated by the free-boundary
+                                   ///< nodes; C changes by < 0.1 % between 1e-2 and 1e-4 at M = 200, L = 10)
+    double tol_force = 1e-5;       ///< per step: |load-equation residual| [-] (the FAS cycles stagnate at
                              ///< 1e-6..6e-6 for M >= 100 on 65^2/129^2; 1e-5 is < 1 % of the damping force C
                              ///< V of a lift-0.05 release for C >= 0.002)
     double tol_delta = 1e-6; ///< per step: |Delta change| of the last cycle times (4/(Omega^2 dT^2) + 1.5),
@@ -69,7 +74,7 @@ struct TransientHistory {
     std::vector<double> hmin;           ///< minimum film H [-]
     std::vector<double> pmax;           ///< maximum pressure P [-]
     std::vector<double> residual;       ///< mean |Reynolds residual| at the end of the step [-]
-    std::vector<double> force_residual; ///< load-equation residual at the end of the step [-]
+    std::vector<double> force_residual; ///< load-equation residual at the end of the step (0 when forced) [-]
     std::vector<int> cycles;            ///< FAS cycles used by the step (0 at n = 0) [-]
 };
 
@@ -116,6 +121,23 @@ TransientResult run_transient(const TransientProblem& problem);
 /// default steady tolerances. Returns the solution with converged = false if the tolerances were not met.
 SteadySolution solve_steady_tight(const SteadyProblem& problem, double tol_residual, double tol_force,
                                   double tol_delta, int max_extra_cycles = 40);
+
+/// Low-frequency limit of the contact's response to a motion of the approach, from steady solves alone
+/// (no time stepping): the held films at Delta_inf +- eps give k0 = dI/dDelta at fixed M and the
+/// quasi-static film sensitivity d(rho H)/dDelta; with the squeeze term replaced by its w -> 0 form
+/// V d(rho H)/dDelta (approach velocity V, Delta held at Delta_inf), C0 = dI/dV is the w -> 0 limit of the
+/// forced-oscillation damping C(w) (contact_impedance.hpp). Central differences in eps and in V.
+struct LowFrequencyResponse {
+    double k0 = 0.0;        ///< dI/dDelta at fixed M [-]
+    double C0 = 0.0;        ///< lim_{w -> 0} C(w) (eq 8 convention) [-]
+    double delta_inf = 0.0; ///< equilibrium approach of this discretization [-]
+    bool converged = false; ///< every steady solve met the tolerances
+    std::string reason;     ///< why not
+};
+
+/// Uses the contact, grid, domain and steady tolerances of `problem` (its time-stepping fields unused).
+LowFrequencyResponse low_frequency_response(const TransientProblem& problem, double eps = 2e-3,
+                                            double velocity = 0.05);
 
 /// Scheme check without physical damping: pure advection q_T + q_X = 0 discretised like the wedge and
 /// squeeze terms (second-order upwind in X, BDF2 in T) with inflow q = sin(w T) at X = 0, on the mesh

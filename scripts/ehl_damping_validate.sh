@@ -2,7 +2,7 @@
 # Validation of the transient EHL solver and the damping values (issue 6): Figures 6-8 of the paper, the
 # numerical-error estimates (two grids, two time steps), elliptical contacts, the no-damping checks, grid and
 # time convergence of C, the observed order of convergence of C, and the 129^2 benchmark.
-#   scripts/ehl_damping_validate.sh [all|fig7|fig8|fig6|kappa|checks|convergence|sensitivity|bench|order] ...
+#   scripts/ehl_damping_validate.sh [all|fig7|fig8|fig6|kappa|checks|convergence|sensitivity|bench|order|impedance] ...
 #   scripts/ehl_damping_validate.sh --help
 # Sections:
 #   order  observed order of convergence of C (not part of `all`: ~18 min per Omega on the 2-vCPU VM):
@@ -13,6 +13,13 @@
 #          (the temporal series); observed orders p = log2((C1 - C2)/(C2 - C3)) in $OUT/order_summary.csv, the
 #          runs in $OUT/order.csv (scripts/ehl_damping_order.py). Runs are sequential; a run already in
 #          $OUT/order.jsonl (same arguments, converged) is not repeated.
+#   impedance  dynamic stiffness k(w) and damping C(w) by forced oscillation (not part of `all`: ~1 h on the
+#          2-vCPU VM): M = 200, L = 10, kappa = 1 (alpha_ref 2.2e-8, as Figure 7), `ehl_tables impedance` at
+#          each grid of IMPEDANCE_GRIDS (default "65 129 257") and frequency of IMPEDANCE_W (default
+#          "0.5 1 2 2.5 3 3.5 4.5 6.28 9"), one CSV per (grid, w) in $OUT/impedance/ (an existing file is not
+#          recomputed), merged into $OUT/impedance.csv and plotted to $OUT/impedance.png
+#          (scripts/ehl_plot_impedance.py) with the w -> 0 limits from steady solves and the free-release
+#          fits of $OUT/*.jsonl at w = Omega sqrt(k).
 # Environment: EHL_TABLES (ehl_tables binary; default build/release), GRID (default 129), OUT (default
 #              results/ehl_damping), JOBS (parallel runs, default 1; use 1 for the benchmark),
 #              ORDER_OMEGA (default "5.130199320647456 2.5"), ORDER_ALPHA_REF (default 1e-8, the table's),
@@ -35,7 +42,7 @@ case "${1:-}" in -h | --help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed 
 sections=("$@")
 [ ${#sections[@]} -eq 0 ] && sections=(all)
 for s in "${sections[@]}"; do
-  case "$s" in all | fig7 | fig8 | fig6 | kappa | checks | convergence | sensitivity | bench | order) ;;
+  case "$s" in all | fig7 | fig8 | fig6 | kappa | checks | convergence | sensitivity | bench | order | impedance) ;;
   *) echo "ehl_damping_validate: unknown section '$s' (see --help)" >&2; exit 2 ;; esac
 done
 [ -x "$EHL_TABLES" ] || { echo "ehl_damping_validate: no ehl_tables binary at $EHL_TABLES (build it or set EHL_TABLES)" >&2; exit 1; }
@@ -128,6 +135,24 @@ if want_only order; then # observed order of convergence of C (space, time, both
     done
   done
   $PY "$here/ehl_damping_order.py" "$file" "$OUT/order.csv" "$OUT/order_summary.csv"
+fi
+if want_only impedance; then # forced oscillation: k(w), C(w) at M = 200, L = 10, kappa = 1
+  mkdir -p "$OUT/impedance"
+  echo "== impedance -> $OUT/impedance/"
+  for n in ${IMPEDANCE_GRIDS:-65 129 257}; do
+    for w in ${IMPEDANCE_W:-0.5 1 2 2.5 3 3.5 4.5 6.28 9}; do
+      f="$OUT/impedance/g${n}_w${w}.csv"
+      if [ -s "$f" ]; then echo "   (done) $f"; continue; fi
+      echo "   ehl_tables impedance --M 200 --L 10 --kappa 1 --grid $n --w $w --out $f"
+      "$EHL_TABLES" impedance --M 200 --L 10 --kappa 1 --grid "$n" --w "$w" --out "$f" > /dev/null 2>&1 ||
+        echo "   (not converged: $f records why)"
+    done
+  done
+  # free releases of the same case at several Omega (129^2): their least-squares C beside C(w)
+  for om in 1.5 2.5 3.5 5.130199320647456 7.5; do
+    echo "--M 200 --L 10 --kappa 1 --omega $om --grid 129 --lift 0.05 --t-end 10"
+  done | run_cases impedance_free
+  $PY "$here/ehl_plot_impedance.py" "$OUT" "$OUT/impedance.csv" "$OUT/impedance.png"
 fi
 $PY "$here/ehl_damping_report.py" "$OUT" > "$OUT/report.md"
 echo "report: $OUT/report.md"

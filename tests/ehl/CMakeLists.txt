@@ -24,6 +24,11 @@ ehlb_add_test(test_ehl_transient
   SOURCES test_ehl_transient.cpp
   LIBS ehl
   LABELS unit)
+# Forced oscillation: dynamic stiffness and damping of the contact (65^2).
+ehlb_add_test(test_contact_impedance
+  SOURCES test_contact_impedance.cpp
+  LIBS ehl
+  LABELS unit)
 ehlb_add_test(test_sweep_damping
   SOURCES test_sweep_damping.cpp
   LIBS ehl
