@@ -16,7 +16,7 @@
 #   impedance  dynamic stiffness k(w) and damping C(w) by forced oscillation (not part of `all`: ~1 h on the
 #          2-vCPU VM): M = 200, L = 10, kappa = 1 (alpha_ref 2.2e-8, as Figure 7), `ehl_tables impedance` at
 #          each grid of IMPEDANCE_GRIDS (default "65 129 257") and frequency of IMPEDANCE_W (default
-#          "0.5 1 2 2.5 3 3.5 4.5 6.28 9"), one CSV per (grid, w) in $OUT/impedance/ (an existing file is not
+#          "0.5 1 2 2.5 3 3.04 3.5 4.5 6.28 9"; 3.04 = the free oscillation at Omega = 2.5), one CSV per (grid, w) in $OUT/impedance/ (an existing file is not
 #          recomputed), merged into $OUT/impedance.csv and plotted to $OUT/impedance.png
 #          (scripts/ehl_plot_impedance.py) with the w -> 0 limits from steady solves and the free-release
 #          fits of $OUT/*.jsonl at w = Omega sqrt(k).
@@ -140,7 +140,7 @@ if want_only impedance; then # forced oscillation: k(w), C(w) at M = 200, L = 10
   mkdir -p "$OUT/impedance"
   echo "== impedance -> $OUT/impedance/"
   for n in ${IMPEDANCE_GRIDS:-65 129 257}; do
-    for w in ${IMPEDANCE_W:-0.5 1 2 2.5 3 3.5 4.5 6.28 9}; do
+    for w in ${IMPEDANCE_W:-0.5 1 2 2.5 3 3.04 3.5 4.5 6.28 9}; do
       f="$OUT/impedance/g${n}_w${w}.csv"
       if [ -s "$f" ]; then echo "   (done) $f"; continue; fi
       echo "   ehl_tables impedance --M 200 --L 10 --kappa 1 --grid $n --w $w --out $f"

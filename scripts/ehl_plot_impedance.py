@@ -7,7 +7,8 @@ Reads DIR/impedance/g<grid>_w<w>.csv (one `ehl_tables impedance --out` file per 
 written by `scripts/ehl_damping_validate.sh impedance`), merges them into OUT.csv (grid, w, omega_equiv, k, C,
 k0, C0, converged, ...) and plots C(w) and k(w) per grid, with the w -> 0 limits C0, k0 from steady solves
 (the comment line of each file) at w = 0, and, where DIR/*.jsonl hold free-release fits of the same case
-(M = 200, L = 10, kappa = 1: `ehl_tables transient --json`), their C at w = Omega sqrt(k).
+(M = 200, L = 10, kappa = 1: `ehl_tables transient --json`), their least-squares C and the C of their
+logarithmic decrement (2 zeta_log sqrt(k)/Omega) at w = Omega sqrt(k).
 """
 import csv
 import glob
@@ -38,7 +39,7 @@ def read_run(path):
 
 
 def free_release_points(d):
-    """(grid, w, C, Omega) of free-release fits of M = 200, L = 10, kappa = 1 in d/*.jsonl."""
+    """(grid, w, C, C_log, Omega) of free-release fits of M = 200, L = 10, kappa = 1 in d/*.jsonl."""
     pts = []
     for path in glob.glob(os.path.join(d, "*.jsonl")):
         for line in open(path):
@@ -55,7 +56,9 @@ def free_release_points(d):
                 continue
             if abs(j.get("alpha_ref", 0) - 2.2e-8) > 1e-12 or j.get("velocity", 0) != 0:
                 continue
-            pts.append((j["grid"], j["omega"] * j["stiffness"] ** 0.5, j["C"], j["omega"]))
+            k = j["stiffness"]
+            c_log = 2.0 * j.get("zeta_log", 0.0) * k ** 0.5 / j["omega"]  # log decrement as a C of eq 8
+            pts.append((j["grid"], j["omega"] * k ** 0.5, j["C"], c_log, j["omega"]))
     return sorted(set(pts))
 
 
@@ -100,7 +103,9 @@ def main(argv):
     for grid in sorted({p[0] for p in free}):
         fp = [p for p in free if p[0] == grid]
         ax1.plot([p[1] for p in fp], [p[2] for p in fp], "k^" if grid == 129 else "kv", mfc="none",
-                 label=f"free release, least-squares fit, {grid}$^2$")
+                 label=f"free release, least-squares fit (paper's method), {grid}$^2$")
+        ax1.plot([p[1] for p in fp if p[3] > 0], [p[3] for p in fp if p[3] > 0], "ks" if grid == 129 else "kD",
+                 mfc="none", label=f"free release, logarithmic decrement, {grid}$^2$")
     ax1.axhline(0.005, color="grey", ls=":", label="paper, Figure 7 ($\\Omega$ = 2.5): C ~ 0.005")
     ax1.axhline(0.0066, color="grey", ls="--", label="eq 11 ($\\Omega$ = 5.13): 0.0066")
     ax1.set_ylabel("damping C(w) [-]")
