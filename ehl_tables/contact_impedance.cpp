@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace ehl {
@@ -70,7 +71,12 @@ ImpedancePoint measure_impedance(const ImpedanceSettings& st) {
     out.cycles_per_step = r.steps > 0 ? static_cast<double>(r.total_cycles) / r.steps : 0.0;
     out.converged = r.converged;
     out.reason = r.reason;
-    if (r.steps > 0) {
+    const int planned = static_cast<int>(std::llround(p.t_end / r.dt));
+    if (r.steps < planned) { // stopped early: no periodic window to fit
+        out.k = out.C = out.omega_equiv = std::numeric_limits<double>::quiet_NaN();
+        out.converged = false;
+        if (out.reason.empty()) out.reason = "stopped at step " + std::to_string(r.steps);
+    } else {
         // the window: the last fit_periods whole periods, on the time levels
         out.t_from = r.history.T.back() - st.fit_periods * period - 0.5 * r.dt;
         const HarmonicFit f = fit_harmonics(r.history.T, r.history.force, st.w, out.t_from);

@@ -32,9 +32,18 @@ struct HarmonicFit {
 /// Throws common::Error if fewer than 6 samples have T >= t_from or w <= 0.
 HarmonicFit fit_harmonics(std::span<const double> T, std::span<const double> y, double w, double t_from);
 
+/// Per-step tolerances of the forced runs: force change per cycle and mean Reynolds residual [-]. With the
+/// transient defaults (1e-5, 1e-3; 2e-6 for the force) C(w) is biased low as dT shrinks: 65^2, M 200, L 10,
+/// w = 3 at dT = dX, dX/2, dX/4: 0.007693 / 0.007088 / 0.006790 (2e-6, 1e-3) against 0.007724 / 0.007144 /
+/// 0.006985 (2e-7, 1e-4, observed order 1.9).
+inline constexpr double impedance_tol_force = 2e-7;
+inline constexpr double impedance_tol_residual = 1e-4;
+
 /// Settings of one forced-oscillation measurement.
 struct ImpedanceSettings {
-    TransientProblem run;    ///< contact, grid, dt (0 = dX), tolerances, squeeze; lift, velocity 0
+    TransientProblem run;    ///< contact, grid, dt (0 = dX), tolerances, squeeze; lift, velocity 0. The
+                             ///< per-step tolerances must be tight (impedance_tol_force): the iteration
+                             ///< error of rho H re-enters the BDF2 history divided by dT
     double w = 1.0;          ///< angular frequency of the motion [1/unit T]
     double amplitude = 0.02; ///< A of Delta(T) = Delta_inf + A sin(w T) [-]
     int fit_periods = 2;     ///< whole periods in the fit window, after the settling time [-]
@@ -63,7 +72,8 @@ struct ImpedancePoint {
 };
 
 /// Runs the forced oscillation and fits the force (never throws for numerical failure: converged =
-/// false with the reason; throws common::Error for invalid input).
+/// false with the reason, and k, C are NaN if the run stopped before its end; throws common::Error for
+/// invalid input).
 ImpedancePoint measure_impedance(const ImpedanceSettings& settings);
 
 } // namespace ehl

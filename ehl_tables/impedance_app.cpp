@@ -35,7 +35,8 @@ ImpedanceCommand::ImpedanceCommand(CLI::App& app) : s_(std::make_unique<State>()
     p.steady.L = 10.0;
     p.steady.kappa = 1.0;
     p.steady.grid = 129;
-    p.tol_force = 2e-6;
+    p.tol_force = impedance_tol_force;
+    p.tol_residual = impedance_tol_residual;
     p.lift = 0.0;
     auto* c = app.add_subcommand(
         "impedance",
@@ -163,7 +164,7 @@ int ImpedanceCommand::run() {
     }
     if (s.w.empty()) throw common::Error("--w: at least one frequency needed");
     for (double w : s.w)
-        common::require_range("--w", w, 1e-3, 1e3);
+        common::require_range("--w", w, 1e-2, 1e3);
     common::require_range("--amplitude", st.amplitude, 1e-6, 0.5);
     common::require_range("--fit-periods", st.fit_periods, 1, 1000);
     {
@@ -180,11 +181,13 @@ int ImpedanceCommand::run() {
                                    "; Hertzian units, force - mean = A (k sin(w T) + w C cos(w T))";
     // the w -> 0 limit from steady solves alone, the reference the low frequencies must approach
     const LowFrequencyResponse lf = low_frequency_response(p);
-    std::fprintf(stderr, "impedance: w -> 0 from steady solves: k0 = %.6g, C0 = %.6g%s%s\n", lf.k0, lf.C0,
-                 lf.converged ? "" : ", NOT CONVERGED: ", lf.reason.c_str());
+    std::fprintf(stderr, "impedance: w -> 0 from steady solves (squeeze term on): k0 = %.6g, C0 = %.6g%s%s\n",
+                 lf.k0, lf.C0, lf.converged ? "" : ", NOT CONVERGED: ", lf.reason.c_str());
     const std::string provenance_lf = provenance +
-                                      "\nw -> 0 limit from steady solves (held films at Delta_inf +- 2e-3, "
-                                      "quasi-static squeeze source): k0 = " +
+                                      "\nw -> 0 limit from steady solves (held films at Delta_inf +- " +
+                                      common::format_value(low_frequency_eps) +
+                                      ", quasi-static squeeze source, with the squeeze term also under "
+                                      "--quasi-static): k0 = " +
                                       common::format_value(lf.k0) + ", C0 = " + common::format_value(lf.C0) +
                                       (lf.converged ? std::string() : ", not converged: " + lf.reason);
     std::vector<ImpedancePoint> pts;
@@ -218,8 +221,8 @@ int ImpedanceCommand::run() {
                     p.steady.M, p.steady.L, p.steady.kappa, p.steady.grid, st.amplitude,
                     s.quasi_static ? ", QUASI-STATIC (no squeeze term)" : "",
                     rows_table(pts).pretty().c_str());
-        std::printf("w -> 0 limit from steady solves: k0 = %.6g, C0 = %.6g%s\n", lf.k0, lf.C0,
-                    lf.converged ? "" : " (NOT CONVERGED)");
+        std::printf("w -> 0 limit from steady solves (squeeze term on): k0 = %.6g, C0 = %.6g%s\n", lf.k0,
+                    lf.C0, lf.converged ? "" : " (NOT CONVERGED)");
         if (!s.out.empty()) std::printf("wrote %s\n", s.out.c_str());
     }
     return ok ? 0 : 2;

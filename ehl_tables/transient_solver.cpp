@@ -318,8 +318,9 @@ TransientResult run_transient(const TransientProblem& pb) {
             if (out.unconverged_steps == 0)
                 out.reason = "step " + std::to_string(n) + " (T = " + common::format_value(n * dt) +
                              ") not converged: residual " + common::format_value(st.res) +
-                             ", force residual " + common::format_value(st.ferr) + ", Delta change " +
-                             common::format_value(st.dd);
+                             (forced ? std::string()
+                                     : ", force residual " + common::format_value(st.ferr) +
+                                           ", Delta change " + common::format_value(st.dd));
             ++out.unconverged_steps;
             out.converged = false;
         }

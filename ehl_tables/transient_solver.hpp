@@ -43,9 +43,10 @@ struct TransientProblem {
     int max_cycles_per_step = 40;  ///< FAS cycles per time step before the step counts as unconverged [-]
     double tol_residual = 1e-3;    ///< per step: mean |Reynolds residual| [-] (dominated by the free-boundary
                                    ///< nodes; C changes by < 0.1 % between 1e-2 and 1e-4 at M = 200, L = 10)
-    double tol_force = 1e-5;       ///< per step: |load-equation residual| [-] (the FAS cycles stagnate at
-                             ///< 1e-6..6e-6 for M >= 100 on 65^2/129^2; 1e-5 is < 1 % of the damping force C
-                             ///< V of a lift-0.05 release for C >= 0.002)
+    double tol_force = 1e-5;       ///< per step: |load-equation residual| [-] (forced oscillation: |change of
+                                   ///< the contact force| over the last cycle) (the FAS cycles stagnate at
+    ///< 1e-6..6e-6 for M >= 100 on 65^2/129^2; 1e-5 is < 1 % of the damping force C
+    ///< V of a lift-0.05 release for C >= 0.002)
     double tol_delta = 1e-6; ///< per step: |Delta change| of the last cycle times (4/(Omega^2 dT^2) + 1.5),
                              ///< the force it stands for: Newmark turns a Delta error e into an
                              ///< acceleration error 4 e/dT^2, so the tolerance on Delta scales with dT^2 [-]
@@ -127,6 +128,9 @@ SteadySolution solve_steady_tight(const SteadyProblem& problem, double tol_resid
 /// quasi-static film sensitivity d(rho H)/dDelta; with the squeeze term replaced by its w -> 0 form
 /// V d(rho H)/dDelta (approach velocity V, Delta held at Delta_inf), C0 = dI/dV is the w -> 0 limit of the
 /// forced-oscillation damping C(w) (contact_impedance.hpp). Central differences in eps and in V.
+/// Default approach step of low_frequency_response's held films [-].
+inline constexpr double low_frequency_eps = 2e-3;
+
 struct LowFrequencyResponse {
     double k0 = 0.0;        ///< dI/dDelta at fixed M [-]
     double C0 = 0.0;        ///< lim_{w -> 0} C(w) (eq 8 convention) [-]
@@ -136,7 +140,9 @@ struct LowFrequencyResponse {
 };
 
 /// Uses the contact, grid, domain and steady tolerances of `problem` (its time-stepping fields unused).
-LowFrequencyResponse low_frequency_response(const TransientProblem& problem, double eps = 2e-3,
+/// eps: approach step of the held films [-], in [1e-6, 0.1]; velocity: approach velocity V of the squeeze
+/// source [-], in [1e-6, 1].
+LowFrequencyResponse low_frequency_response(const TransientProblem& problem, double eps = low_frequency_eps,
                                             double velocity = 0.05);
 
 /// Scheme check without physical damping: pure advection q_T + q_X = 0 discretised like the wedge and

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <tuple>
 #include <vector>
 
 using namespace ehl;
@@ -21,7 +22,8 @@ ImpedanceSettings coarse_forced(double w, double amplitude) {
     s.run.steady.kappa = 1.0;
     s.run.steady.grid = 65;
     s.run.lift = 0.0;
-    s.run.tol_force = 2e-6;
+    s.run.tol_force = impedance_tol_force;
+    s.run.tol_residual = impedance_tol_residual;
     s.w = w;
     s.amplitude = amplitude;
     return s;
@@ -61,10 +63,15 @@ TEST(ContactImpedance, InvalidInputIsAnErrorNamingTheField) {
     } catch (const common::Error& e) {
         EXPECT_NE(std::string(e.what()).find("lift"), std::string::npos) << e.what();
     }
-    s = coarse_forced(-1.0, 0.02);
-    EXPECT_THROW(measure_impedance(s), common::Error);
-    s = coarse_forced(3.0, 0.0);
-    EXPECT_THROW(measure_impedance(s), common::Error);
+    for (const auto& [w, amp, key] :
+         {std::tuple{-1.0, 0.02, "forced w"}, std::tuple{3.0, 0.0, "forced amplitude"}}) {
+        try {
+            measure_impedance(coarse_forced(w, amp));
+            FAIL() << "expected an error for " << key;
+        } catch (const common::Error& e) {
+            EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST(ContactImpedance, QuasiStaticContactHasNoDampingAndTheSteadyStiffness) {
@@ -82,9 +89,9 @@ TEST(ContactImpedance, QuasiStaticContactHasNoDampingAndTheSteadyStiffness) {
     const double k_steady = sb.spring->force(sb.spring->equilibrium()).dI_dDelta;
     std::printf("quasi-static, 65^2, w = 3: k = %.6f (steady spring %.6f), C = %.3e, second harmonic %.2e\n",
                 r.k, k_steady, r.C, r.second_harmonic);
-    EXPECT_LT(std::fabs(r.C), 2e-5); // against C ~ 8e-3 with the squeeze term
-    EXPECT_NEAR(r.k / k_steady, 1.0, 5e-3);
-    EXPECT_LT(r.second_harmonic, 0.01); // A = 0.02: a weakly nonlinear spring
+    EXPECT_LT(std::fabs(r.C), 5e-6);        // against C ~ 8e-3 with the squeeze term (measured -7.5e-7)
+    EXPECT_NEAR(r.k / k_steady, 1.0, 1e-3); // measured 2.3e-4
+    EXPECT_LT(r.second_harmonic, 0.01);     // A = 0.02: a weakly nonlinear spring
 }
 
 TEST(ContactImpedance, LubricatedDampingIsLinearInTheAmplitudeAndPositive) {
@@ -94,16 +101,18 @@ TEST(ContactImpedance, LubricatedDampingIsLinearInTheAmplitudeAndPositive) {
     ASSERT_TRUE(a.converged && b.converged) << a.reason << b.reason;
     std::printf("65^2, w = 3: A 0.02: k = %.5f C = %.6f; A 0.01: k = %.5f C = %.6f; fit rms %.2e / %.2e\n",
                 a.k, a.C, b.k, b.C, a.fit_rms, b.fit_rms);
-    EXPECT_GT(a.C, 1e-3);
-    EXPECT_NEAR(b.C / a.C, 1.0, 0.03);
-    EXPECT_NEAR(b.k / a.k, 1.0, 0.01);
+    EXPECT_NEAR(b.C / a.C, 1.0, 0.005); // measured 6e-4
+    EXPECT_NEAR(b.k / a.k, 1.0, 0.001); // measured 4e-5
     EXPECT_LT(a.fit_rms, 0.01);
+    // regression value (2026-12-17, tight step tolerances): a change of the squeeze scheme, its coupling or
+    // the step convergence moves it (the default transient tolerances gave 0.007693, dT = dX/2 0.007144)
+    EXPECT_NEAR(a.C / 0.007724, 1.0, 0.01);
 }
 
 TEST(ContactImpedance, LowFrequencyLimitMatchesSteadySolves) {
     // w -> 0: the forced-oscillation damping must tend to the quasi-static squeeze damping C0 computed
     // without time stepping (steady solves with the source V d(rho H)/dDelta), as C0 - c w^2; the stiffness
-    // to the held-film slope k0. dT = 2 dX (the period is 25-100 dX).
+    // to the held-film slope k0. dT = 2 dX (the period is 134-268 dX).
     const LowFrequencyResponse lf = low_frequency_response(coarse_forced(0.25, 0.02).run);
     ASSERT_TRUE(lf.converged) << lf.reason;
     ImpedanceSettings s = coarse_forced(0.25, 0.02);
@@ -117,7 +126,7 @@ TEST(ContactImpedance, LowFrequencyLimitMatchesSteadySolves) {
                 "extrapolated C0 = %.5f\n",
                 lf.k0, lf.C0, a.k, a.C, b.C, c0_ext);
     EXPECT_GT(lf.C0, 0.0);
-    EXPECT_GT(a.C, b.C); // damping falls with frequency at the low end
-    EXPECT_NEAR(c0_ext / lf.C0, 1.0, 0.02);
-    EXPECT_NEAR(a.k / lf.k0, 1.0, 0.005);
+    EXPECT_GT(a.C, b.C);                    // damping falls with frequency at the low end
+    EXPECT_NEAR(c0_ext / lf.C0, 1.0, 0.01); // measured 0.27 %
+    EXPECT_NEAR(a.k / lf.k0, 1.0, 0.005);   // measured 0.2 % (k rises with w like C falls)
 }
