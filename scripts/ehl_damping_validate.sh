@@ -13,11 +13,11 @@
 #          (the temporal series); observed orders p = log2((C1 - C2)/(C2 - C3)) in $OUT/order_summary.csv, the
 #          runs in $OUT/order.csv (scripts/ehl_damping_order.py). Runs are sequential; a run already in
 #          $OUT/order.jsonl (same arguments, converged) is not repeated.
-#   impedance  dynamic stiffness k(w) and damping C(w) by forced oscillation (not part of `all`: ~1 h on the
+#   impedance  dynamic stiffness k(w) and damping C(w) by forced oscillation (not part of `all`: about 1 h on the
 #          2-vCPU VM): M = 200, L = 10, kappa = 1 (alpha_ref 2.2e-8, as Figure 7), `ehl_tables impedance` at
 #          each grid of IMPEDANCE_GRIDS (default "65 129 257") and frequency of IMPEDANCE_W (default
 #          "0.5 1 2 2.5 3 3.04 3.5 4.5 6.28 9"; 3.04 = the free oscillation at Omega = 2.5), one CSV per (grid, w) in $OUT/impedance/ (an existing file is not
-#          recomputed), merged into $OUT/impedance.csv and plotted to $OUT/impedance.png
+#          recomputed; each run also repeats the w -> 0 steady solves), merged into $OUT/impedance.csv and plotted to $OUT/impedance.png
 #          (scripts/ehl_plot_impedance.py) with the w -> 0 limits from steady solves and the free-release
 #          fits of $OUT/*.jsonl at w = Omega sqrt(k).
 # Environment: EHL_TABLES (ehl_tables binary; default build/release), GRID (default 129), OUT (default
@@ -145,7 +145,7 @@ if want_only impedance; then # forced oscillation: k(w), C(w) at M = 200, L = 10
       if [ -s "$f" ]; then echo "   (done) $f"; continue; fi
       echo "   ehl_tables impedance --M 200 --L 10 --kappa 1 --grid $n --w $w --out $f"
       "$EHL_TABLES" impedance --M 200 --L 10 --kappa 1 --grid "$n" --w "$w" --out "$f" > /dev/null 2>&1 ||
-        echo "   (not converged: $f records why)"
+        { [ -s "$f" ] && echo "   (not converged: $f records why)"; } || echo "   (failed, no output: $f)"
     done
   done
   # free releases of the same case at several Omega (129^2): their least-squares C beside C(w)
