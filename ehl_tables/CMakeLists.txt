@@ -28,6 +28,6 @@ add_library(ehl_sweep sweep_mpi.cpp)
 target_link_libraries(ehl_sweep PUBLIC ehl MPI::MPI_CXX ehlb::options)
 
 # ehl_tables: command line (`ehl_tables solve | sweep | info | fit`).
-add_executable(ehl_tables main.cpp solve_app.cpp table_app.cpp transient_app.cpp impedance_app.cpp
+add_executable(ehl_tables main.cpp solve_app.cpp table_app.cpp transient_app.cpp impedance_app.cpp contact_cli_options.cpp
   json_attributes.cpp)
 target_link_libraries(ehl_tables PRIVATE ehl ehl_sweep common CLI11::CLI11 nlohmann_json::nlohmann_json ehlb::options)

@@ -44,8 +44,11 @@ HarmonicFit fit_harmonics(std::span<const double> T, std::span<const double> y, 
     return f;
 }
 
-ImpedancePoint measure_impedance(const ImpedanceSettings& st) {
-    const auto t0 = Clock::now();
+namespace {
+
+/// The transient problem of a forced run (t_end from the settling time and the fit window); throws
+/// common::Error for invalid settings, including fewer than 8 time steps per period.
+TransientProblem forced_problem(const ImpedanceSettings& st) {
     common::require_range("forced amplitude", st.amplitude, 1e-6, 0.5);
     common::require_range("forced w", st.w, 1e-3, 1e3);
     common::require_range("fit_periods", st.fit_periods, 1, 1000);
@@ -61,6 +64,26 @@ ImpedancePoint measure_impedance(const ImpedanceSettings& st) {
     const double settle = st.settle > 0.0 ? st.settle : (dom.x_out - dom.x_in) + period;
     p.t_end = settle + st.fit_periods * period;
     validate(p);
+    const double dt = p.dt > 0.0 ? p.dt : make_grid(dom, p.steady.grid).hx;
+    if (period < 8.0 * dt)
+        throw common::Error("forced w = " + common::format_value(st.w) + ": its period " +
+                            common::format_value(period) +
+                            " has fewer than 8 time steps of dT = " + common::format_value(dt) +
+                            " (w <= " + common::format_value(std::numbers::pi / (4.0 * dt)) +
+                            " at this dT; give a smaller dT or a finer grid)");
+    return p;
+}
+
+} // namespace
+
+void validate(const ImpedanceSettings& settings) {
+    (void)forced_problem(settings);
+}
+
+ImpedancePoint measure_impedance(const ImpedanceSettings& st) {
+    const auto t0 = Clock::now();
+    const TransientProblem p = forced_problem(st);
+    const double period = 2.0 * std::numbers::pi / st.w;
     ImpedancePoint out;
     out.w = st.w;
     out.amplitude = st.amplitude;

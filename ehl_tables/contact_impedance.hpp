@@ -71,6 +71,10 @@ struct ImpedancePoint {
     double wall_s = 0.0;          ///< [s]
 };
 
+/// Throws common::Error naming the first invalid setting (amplitude, w, fit_periods, settle, the run's
+/// fields, fewer than 8 time steps per period).
+void validate(const ImpedanceSettings& settings);
+
 /// Runs the forced oscillation and fits the force (never throws for numerical failure: converged =
 /// false with the reason, and k, C are NaN if the run stopped before its end; throws common::Error for
 /// invalid input).

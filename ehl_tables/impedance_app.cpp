@@ -4,6 +4,7 @@
 #include "common/lubricant.hpp"
 #include "common/output.hpp"
 #include "common/version.hpp"
+#include "ehl_tables/contact_cli_options.hpp"
 #include "ehl_tables/contact_impedance.hpp"
 
 #include <cmath>
@@ -18,9 +19,7 @@ namespace ehl {
 struct ImpedanceCommand::State {
     ImpedanceSettings settings;
     std::vector<double> w{1.0, 2.0, 3.0, 4.5, 6.5};
-    std::string viscosity = "roelands";
-    std::string density = "dowson-higginson";
-    double x_in = 0.0, x_out = 0.0, y_half = 0.0; // 0 = default domain rule
+    ContactCliOptions contact; ///< laws, closure, domain
     bool quasi_static = false;
     std::string out;
     bool json = false;
@@ -63,15 +62,7 @@ ImpedanceCommand::ImpedanceCommand(CLI::App& app) : s_(std::make_unique<State>()
     c->add_option("--dt", p.dt, "time step dT [-] (default: mesh size dX)");
     c->add_flag("--quasi-static", s.quasi_static,
                 "without the squeeze term d(rho H)/dT: C must come out 0 and k the steady dI/dDelta");
-    c->add_option("--viscosity", s.viscosity, "roelands | barus")->capture_default_str();
-    c->add_option("--density", s.density, "dowson-higginson | incompressible")->capture_default_str();
-    c->add_option("--alpha-ref", p.steady.alpha_ref, "closure p_h = alpha_bar/alpha_ref [1/Pa]")
-        ->capture_default_str();
-    c->add_option("--z", p.steady.z, "Roelands index z [-]")->capture_default_str();
-    c->add_option("--p0", p.steady.p0, "Roelands reference pressure p0 [Pa]")->capture_default_str();
-    c->add_option("--x-in", s.x_in, "inlet X = x/a (default: rule from M, L, kappa)");
-    c->add_option("--x-out", s.x_out, "outlet X (default: rule)");
-    c->add_option("--y-half", s.y_half, "half width Y = y/b (default: rule)");
+    add_contact_options(*c, s.contact, p.steady);
     c->add_option("--tol-residual", p.tol_residual, "per step: mean |Reynolds residual|")
         ->capture_default_str();
     c->add_option("--tol-force", p.tol_force, "per step: |contact force change| over the last cycle")
@@ -154,23 +145,16 @@ int ImpedanceCommand::run() {
     if (!*s.cmd) return -1;
     ImpedanceSettings& st = s.settings;
     TransientProblem& p = st.run;
-    p.steady.viscosity = common::parse_viscosity_model(s.viscosity, "--viscosity");
-    p.steady.density = common::parse_density_model(s.density, "--density");
+    apply_contact_options(s.contact, p.steady);
     p.squeeze = !s.quasi_static;
-    if (s.x_in != 0.0 || s.x_out != 0.0 || s.y_half != 0.0) {
-        const Domain rule = default_domain(p.steady.M, p.steady.L, p.steady.kappa);
-        p.steady.domain = Domain{s.x_in != 0.0 ? s.x_in : rule.x_in, s.x_out != 0.0 ? s.x_out : rule.x_out,
-                                 s.y_half != 0.0 ? s.y_half : rule.y_half};
-    }
     if (s.w.empty()) throw common::Error("--w: at least one frequency needed");
     for (double w : s.w)
         common::require_range("--w", w, 1e-2, 1e3);
     common::require_range("--amplitude", st.amplitude, 1e-6, 0.5);
     common::require_range("--fit-periods", st.fit_periods, 1, 1000);
-    {
-        TransientProblem check = p; // every input checked before the first run
-        check.forced_amplitude = st.amplitude;
-        check.forced_w = s.w.front();
+    for (double w : s.w) { // every frequency checked before the first run: no partial output
+        ImpedanceSettings check = st;
+        check.w = w;
         validate(check);
     }
     const Domain dom =

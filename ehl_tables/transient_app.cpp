@@ -6,6 +6,7 @@
 #include "common/output.hpp"
 #include "common/table_schema.hpp"
 #include "common/version.hpp"
+#include "ehl_tables/contact_cli_options.hpp"
 #include "ehl_tables/damping_fit.hpp"
 #include "ehl_tables/json_attributes.hpp"
 #include "ehl_tables/transient_solver.hpp"
@@ -22,9 +23,7 @@ namespace ehl {
 
 struct TransientCommand::State {
     TransientProblem problem;
-    std::string viscosity = "roelands";
-    std::string density = "dowson-higginson";
-    double x_in = 0.0, x_out = 0.0, y_half = 0.0; // 0 = default domain rule
+    ContactCliOptions contact; ///< laws, closure, domain
     bool quasi_static = false;
     bool estimate_error = false;
     int coarse_grid = 0;
@@ -76,15 +75,7 @@ TransientCommand::TransientCommand(CLI::App& app) : s_(std::make_unique<State>()
         ->capture_default_str();
     c->add_option("--spring-points", s.spring_points, "steady solves of the self-consistent spring")
         ->capture_default_str();
-    c->add_option("--viscosity", s.viscosity, "roelands | barus")->capture_default_str();
-    c->add_option("--density", s.density, "dowson-higginson | incompressible")->capture_default_str();
-    c->add_option("--alpha-ref", p.steady.alpha_ref, "closure p_h = alpha_bar/alpha_ref [1/Pa]")
-        ->capture_default_str();
-    c->add_option("--z", p.steady.z, "Roelands index z [-]")->capture_default_str();
-    c->add_option("--p0", p.steady.p0, "Roelands reference pressure p0 [Pa]")->capture_default_str();
-    c->add_option("--x-in", s.x_in, "inlet X = x/a (default: rule from M, L, kappa)");
-    c->add_option("--x-out", s.x_out, "outlet X (default: rule)");
-    c->add_option("--y-half", s.y_half, "half width Y = y/b (default: rule)");
+    add_contact_options(*c, s.contact, p.steady);
     c->add_option("--tol-residual", p.tol_residual, "per step: mean |Reynolds residual|")
         ->capture_default_str();
     c->add_option("--tol-force", p.tol_force, "per step: |load-equation residual|")->capture_default_str();
@@ -276,14 +267,8 @@ int TransientCommand::run() {
     if (!*s.cmd) return -1;
     const auto t0 = std::chrono::steady_clock::now();
     TransientProblem& p = s.problem;
-    p.steady.viscosity = common::parse_viscosity_model(s.viscosity, "--viscosity");
-    p.steady.density = common::parse_density_model(s.density, "--density");
+    apply_contact_options(s.contact, p.steady);
     p.squeeze = !s.quasi_static;
-    if (s.x_in != 0.0 || s.x_out != 0.0 || s.y_half != 0.0) {
-        const Domain rule = default_domain(p.steady.M, p.steady.L, p.steady.kappa);
-        p.steady.domain = Domain{s.x_in != 0.0 ? s.x_in : rule.x_in, s.x_out != 0.0 ? s.x_out : rule.x_out,
-                                 s.y_half != 0.0 ? s.y_half : rule.y_half};
-    }
     common::require_range("--spring-points", s.spring_points, 2, 20);
     validate(p); // throws common::Error naming the field
     DampingSettings ds;
