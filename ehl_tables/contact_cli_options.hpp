@@ -1,7 +1,7 @@
 #pragma once
 /// Command-line options shared by `ehl_tables transient` and `ehl_tables impedance`: the lubricant laws with
-/// their closure and the computational domain (0 = the rule of default_domain). `solve` has its own set (it
-/// also reads them from a config file).
+/// their closure and the computational domain (0 = the rule of default_domain). `solve` registers its own
+/// (ranged help texts, also read from a config file) and shares apply_contact_options.
 
 #include "ehl_tables/steady_solver.hpp"
 

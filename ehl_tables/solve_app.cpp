@@ -5,6 +5,7 @@
 #include "common/hdf5_file.hpp"
 #include "common/output.hpp"
 #include "common/version.hpp"
+#include "ehl_tables/contact_cli_options.hpp"
 #include "ehl_tables/impedance_app.hpp"
 #include "ehl_tables/json_attributes.hpp"
 #include "ehl_tables/steady_solver.hpp"
@@ -157,13 +158,7 @@ int run_solve(SolveInputs& in, CLI::App* sub) {
         if (use("--tol-force")) p.tol_force = cfg.real("solver.tol_force");
         if (use("--tol-delta")) p.tol_delta = cfg.real("solver.tol_delta");
     }
-    p.viscosity = common::parse_viscosity_model(in.viscosity, "--viscosity");
-    p.density = common::parse_density_model(in.density, "--density");
-    if (in.x_in != 0.0 || in.x_out != 0.0 || in.y_half != 0.0) {
-        const Domain rule = default_domain(p.M, p.L, p.kappa);
-        p.domain = Domain{in.x_in != 0.0 ? in.x_in : rule.x_in, in.x_out != 0.0 ? in.x_out : rule.x_out,
-                          in.y_half != 0.0 ? in.y_half : rule.y_half};
-    }
+    apply_contact_options(ContactCliOptions{in.viscosity, in.density, in.x_in, in.x_out, in.y_half}, p);
     validate(p); // throws common::Error naming the field
     const SteadySolution s = solve_steady(p);
     if (!in.out.empty()) write_h5(in.out, in, s);
