@@ -151,10 +151,13 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
         x_lub = sl.x;
         means(sl, p.alpha_inner, p.alpha_outer, p.force_inner, p.force_outer);
         p.axial_stiffness = sl.axial_stiffness;
-        const std::vector<BearingMode> ml = solve_modes(lub, sl.x, 1.5 * fmax);
+        const std::vector<BearingMode> ml =
+            solve_modes(lub, sl.x, 1.5 * fmax, 1000, cfg.contact.dynamic_stiffness);
         const TrackStep tl = track_modes(track_lub, shapes_of(ml, n), frequencies_of(ml), lub.mass());
         track_lub = tl.shapes;
         fill(tl, ml, ring_modes, p.f_lubricated, p.mac_lubricated, p.label_lubricated);
+        for (int r : ring_modes)
+            p.dynamic_flags.push_back(tl.index[r] >= 0 ? ml[tl.index[r]].dynamic_flags : 0u);
 
         const StaticResult sd = run_static_from(dry, predict(x_dry, p_dry, i));
         p_dry = x_dry;

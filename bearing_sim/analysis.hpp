@@ -43,9 +43,12 @@ struct SweepPoint {
         mac_lubricated;              ///< per tracked mode: MAC with the previous speed (first: reference) [-]
     std::vector<double> mac_dry;     ///< the same with dry contacts [-]
     std::vector<double> mac_lub_dry; ///< per tracked mode: MAC of its lubricated and dry shapes here [-]
-    std::vector<std::string> label_lubricated;   ///< per tracked mode: automatic label at this speed
-    std::vector<std::string> label_dry;          ///< the same with dry contacts
-    double alpha_inner = 0.0, alpha_outer = 0.0; ///< mean contact angles, centrifugal on [rad]
+    std::vector<std::string> label_lubricated; ///< per tracked mode: automatic label at this speed
+    std::vector<std::string> label_dry;        ///< the same with dry contacts
+    /// per tracked mode with contact.stiffness = dynamic: common::ContactFlag bits of the contacts' frequency
+    /// responses (contact_flag_impedance_static: a contact without impedance data kept its static stiffness)
+    std::vector<unsigned> dynamic_flags;
+    double alpha_inner = 0.0, alpha_outer = 0.0;           ///< mean contact angles, centrifugal on [rad]
     double alpha_inner_nocf = 0.0, alpha_outer_nocf = 0.0; ///< centrifugal off [rad]
     double force_inner = 0.0, force_outer = 0.0;           ///< mean contact forces, centrifugal on [N]
     double force_inner_nocf = 0.0, force_outer_nocf = 0.0; ///< centrifugal off [N]

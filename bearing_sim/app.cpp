@@ -200,11 +200,18 @@ nlohmann::json modes_json(const BearingModel& model, const std::vector<BearingMo
     nlohmann::json j;
     j["speed_rpm"] = model.speed_rpm();
     j["modes"] = nlohmann::json::array();
-    for (const auto& m : modes)
-        j["modes"].push_back({{"f_hz", m.f_hz},
-                              {"label", m.label},
-                              {"harmonic", m.harmonic},
-                              {"ball_energy_fraction", m.ball_fraction}});
+    for (const auto& m : modes) {
+        nlohmann::json e{{"f_hz", m.f_hz},
+                         {"label", m.label},
+                         {"harmonic", m.harmonic},
+                         {"ball_energy_fraction", m.ball_fraction}};
+        if (m.dynamic_iterations > 0) {
+            e["f_static_hz"] = m.static_f_hz;
+            e["dynamic_iterations"] = m.dynamic_iterations;
+            e["dynamic_notes"] = common::describe_contact_flags(m.dynamic_flags);
+        }
+        j["modes"].push_back(std::move(e));
+    }
     return j;
 }
 
@@ -233,7 +240,15 @@ void print_static(std::ostream& os, const StaticResult& s) {
 }
 
 void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool ring_only) {
-    common::Table t({"mode", "f_hz", "label", "harmonic", "ball_energy"});
+    bool dynamic = false;
+    unsigned flags = 0;
+    for (const auto& m : modes) {
+        dynamic = dynamic || m.dynamic_iterations > 0;
+        flags |= m.dynamic_flags;
+    }
+    std::vector<std::string> cols{"mode", "f_hz", "label", "harmonic", "ball_energy"};
+    if (dynamic) cols.push_back("f_static_hz");
+    common::Table t(cols);
     int k = 0;
     for (const auto& m : modes) {
         ++k;
@@ -244,8 +259,12 @@ void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool r
             .add(m.label)
             .add(static_cast<double>(m.harmonic))
             .add(m.ball_fraction);
+        if (dynamic) t.add(m.dynamic_iterations > 0 ? m.static_f_hz : m.f_hz);
     }
     os << t.pretty(5);
+    if (dynamic)
+        os << "dynamic contact stiffness (each mode at its own frequency)"
+           << (flags ? ": " + common::describe_contact_flags(flags) : std::string()) << "\n";
 }
 
 /// Progress lines on stderr ("done/total, ETA").
@@ -301,7 +320,8 @@ int run_analysis(const CommonOptions& o, Task task) {
         if (!o.json) print_static(std::cout, s);
         j["static"] = static_json(model, s);
         if (do_modes) {
-            const auto& modes = modes_store = solve_modes(model, s.x, cfg.analysis.max_frequency_hz);
+            const auto& modes = modes_store =
+                solve_modes(model, s.x, cfg.analysis.max_frequency_hz, 1000, cfg.contact.dynamic_stiffness);
             writes.push_back([&] { write_modes(out, cfg, *model_store, modes_store); });
             if (!o.json) {
                 std::cout << "\nnatural frequencies below " << cfg.analysis.max_frequency_hz

@@ -76,6 +76,12 @@ const common::ConfigSchema& bearing_schema() {
                  {"none", "eq11", "table", "fixed"});
         s.real("contact.damping_value", 100.0, "N s/m",
                "viscous damping per contact for contact.damping = fixed", 0.0, 1e7);
+        s.string(
+            "contact.stiffness", "static",
+            "contact stiffness of the eigen-analyses: static (df/d(delta) of the spring, as the paper) or "
+            "dynamic (each mode at its own frequency with the contacts' k(w) from the table's "
+            "impedance section; needs contact.model = ehl-table)",
+            {"static", "dynamic"});
 
         s.real("sweep.speed_min", 0.0, "rpm", "lowest shaft speed of speed sweeps", 0.0, 1e5);
         s.real("sweep.speed_max", 12000.0, "rpm", "highest shaft speed of speed sweeps", 0.0, 1e5);
@@ -318,6 +324,9 @@ BearingConfig build(common::Config cfg) {
                 : damping == "table" ? ContactDamping::table
                                      : ContactDamping::fixed;
     c.fixed_damping = cfg.real("contact.damping_value");
+    c.dynamic_stiffness = cfg.string("contact.stiffness") == "dynamic";
+    if (c.dynamic_stiffness && c.model != ContactModel::ehl_table)
+        cfg.fail("contact.stiffness", "= dynamic needs contact.model = ehl-table (a table with /impedance)");
     if (c.model == ContactModel::ehl_table) {
         if (c.table_path.empty()) cfg.fail("contact.table", "is required when contact.model = ehl-table");
         std::filesystem::path p = c.table_path;

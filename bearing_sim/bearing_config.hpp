@@ -65,7 +65,8 @@ struct ContactSettings {
     ContactModel model = ContactModel::dry;
     std::string table_path; ///< HDF5 table of ehl_tables (for ehl-table) [path]
     ContactDamping damping = ContactDamping::eq11;
-    double fixed_damping = 0.0; ///< viscous damping per contact for damping = fixed [N s/m]
+    double fixed_damping = 0.0;     ///< viscous damping per contact for damping = fixed [N s/m]
+    bool dynamic_stiffness = false; ///< eigen-analyses with the contacts' k(w) at each mode's frequency
 };
 
 /// Speed sweep: `points` speeds evenly spaced in [min, max].

@@ -382,6 +382,20 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
     const auto q = x.head(n_ring_);
     const auto qd = xdot.head(n_ring_);
     const bool fixed_damping = cfg_.contact.damping == ContactDamping::fixed;
+    if (req.dynamic_flags) *req.dynamic_flags = 0;
+    // normal stiffness of a contact at the requested frequency (static when none requested or none known)
+    auto normal_stiffness = [&](const common::ContactLaw& law, const common::ContactResponse& r, double u_s) {
+        if (!(req.dynamic_frequency_hz > 0.0) || !(r.force > 0.0) || !(u_s > 0.0)) return r.stiffness;
+        const double a = common::hertz_contact(law.geometry(), r.force).a;
+        const double w = 2.0 * std::numbers::pi * req.dynamic_frequency_hz * 2.0 * a / u_s;
+        common::DynamicResponse d;
+        if (!law.dynamic_response(r.M, r.L, w, d)) {
+            if (req.dynamic_flags) *req.dynamic_flags |= common::contact_flag_impedance_static;
+            return r.stiffness;
+        }
+        if (req.dynamic_flags) *req.dynamic_flags |= d.flags;
+        return r.stiffness * d.k_ratio;
+    };
     // ring-ring blocks of the outer contacts, sum_s psi_s^T (K_s psi_s), formed as one product of the
     // stacked 2 x n_ring blocks after the loop (8 rank-2 updates cost several times as much)
     Eigen::MatrixXd psi_all, kpsi_all, cpsi_all;
@@ -427,11 +441,13 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         if (req.stiffness) {
             auto& K = *req.stiffness;
             const Eigen::Matrix2d Pi = Eigen::Matrix2d::Identity() - ni * ni.transpose();
-            Eigen::Matrix2d Ki = ri.stiffness * ni * ni.transpose() + (ri.force / li) * Pi;
+            Eigen::Matrix2d Ki =
+                normal_stiffness(*law_i_[s], ri, us_i) * ni * ni.transpose() + (ri.force / li) * Pi;
             Ki.diagonal().array() += ball_regularisation;
             K.block<2, 2>(j, j) += Ki;
             const Eigen::Matrix2d Po = Eigen::Matrix2d::Identity() - no * no.transpose();
-            const Eigen::Matrix2d Ko = ro.stiffness * no * no.transpose() + (ro.force / lo) * Po;
+            const Eigen::Matrix2d Ko =
+                normal_stiffness(*law_o_[s], ro, us_o) * no * no.transpose() + (ro.force / lo) * Po;
             // G = [I (ball), -psi (ring)]
             const Eigen::Matrix<double, 2, Eigen::Dynamic> Kpsi = Ko * psi;
             K.block<2, 2>(j, j) += Ko;

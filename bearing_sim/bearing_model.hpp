@@ -49,6 +49,12 @@ struct EvalRequest {
     Eigen::MatrixXd* stiffness = nullptr;      ///< d f_int / dx [N/m]
     Eigen::MatrixXd* damping = nullptr;        ///< d f_int / d xdot [N s/m]
     std::vector<BallEval>* balls = nullptr;    ///< per-ball contact states
+    /// > 0: the contacts' normal stiffness in `stiffness` is their dynamic stiffness at this frequency [Hz]:
+    /// the static df/d(delta) times k(w)/k(0) of the contact law's frequency response at w = 2 pi f 2a/u_s
+    /// (a: Hertzian semi-axis in the rolling direction at the contact force); contacts without one keep
+    /// the static stiffness (flagged contact_flag_impedance_static in dynamic_flags)
+    double dynamic_frequency_hz = 0.0;
+    unsigned* dynamic_flags = nullptr; ///< or of the frequency responses' flags (with dynamic_frequency_hz)
 };
 
 class BearingModel {

@@ -34,8 +34,11 @@ std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg,
         const D d = cfg.contact.damping == ContactDamping::table  ? D::table
                     : cfg.contact.damping == ContactDamping::eq11 ? D::eq11
                                                                   : D::none;
-        return std::make_unique<common::TableContactLaw>(g, cfg.lubricant,
-                                                         table_source(cfg.contact.table_path), d);
+        auto source = table_source(cfg.contact.table_path);
+        if (cfg.contact.dynamic_stiffness && !source->impedance())
+            throw common::Error("contact.stiffness = dynamic: the table " + cfg.contact.table_path +
+                                " has no impedance section (/impedance; ehl_tables sweep with [impedance])");
+        return std::make_unique<common::TableContactLaw>(g, cfg.lubricant, std::move(source), d);
     }
     }
     throw common::Error("contact.model: unknown model");

@@ -43,22 +43,71 @@ BearingMode label_mode(const BearingModel& model, const Eigen::VectorXd& shape, 
     return m;
 }
 
-std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::VectorXd& x, double f_max_hz,
-                                     int max_modes) {
+namespace {
+
+/// Generalized eigen-decomposition of the stiffness at x (dynamic contact stiffness at f_hz > 0).
+Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>
+eigen_at(const BearingModel& model, const Eigen::VectorXd& x, double f_hz, unsigned* flags) {
     const int n = model.size();
     Eigen::MatrixXd K(n, n);
-    model.evaluate(x, Eigen::VectorXd::Zero(n), {nullptr, &K, nullptr, nullptr});
+    EvalRequest req{nullptr, &K, nullptr, nullptr};
+    req.dynamic_frequency_hz = f_hz;
+    req.dynamic_flags = flags;
+    model.evaluate(x, Eigen::VectorXd::Zero(n), req);
     const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Ks, model.mass());
     if (es.info() != Eigen::Success)
         throw common::Error("bearing eigen-analysis failed (mass matrix not positive definite?)");
+    return es;
+}
+
+double frequency_of(double lambda) {
+    return lambda > 0 ? std::sqrt(lambda) / (2.0 * std::numbers::pi) : 0.0;
+}
+
+} // namespace
+
+std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::VectorXd& x, double f_max_hz,
+                                     int max_modes, bool dynamic_stiffness) {
+    const int n = model.size();
+    const auto es = eigen_at(model, x, 0.0, nullptr);
     std::vector<BearingMode> modes;
     for (int i = 0; i < n && static_cast<int>(modes.size()) < max_modes; ++i) {
-        const double lam = es.eigenvalues()(i);
-        const double f = lam > 0 ? std::sqrt(lam) / (2.0 * std::numbers::pi) : 0.0;
+        const double f = frequency_of(es.eigenvalues()(i));
         if (f > f_max_hz) break;
         modes.push_back(label_mode(model, es.eigenvectors().col(i), f));
     }
+    if (!dynamic_stiffness) return modes;
+    const Eigen::MatrixXd& M = model.mass();
+    for (BearingMode& m : modes) {
+        if (!(m.f_hz > 0.0)) continue; // a rigid-body mode stays static
+        const double f_static = m.f_hz;
+        Eigen::VectorXd shape = m.shape;
+        double f = f_static;
+        unsigned flags = 0;
+        int it = 0;
+        for (bool settled = false; !settled; ++it) {
+            if (it == 30)
+                throw common::Error("dynamic contact stiffness: the mode at " +
+                                    common::format_value(f_static) +
+                                    " Hz (static) did not settle on its frequency in 30 iterations");
+            const auto ed = eigen_at(model, x, f, &flags);
+            const Eigen::VectorXd proj = ed.eigenvectors().transpose() * (M * shape);
+            Eigen::Index best = 0;
+            proj.cwiseAbs().maxCoeff(&best);
+            const double f_new = frequency_of(ed.eigenvalues()(best));
+            settled = std::fabs(f_new - f) <= 1e-8 * f;
+            f = f_new;
+            shape = ed.eigenvectors().col(best);
+        }
+        BearingMode d = label_mode(model, shape, f);
+        d.dynamic_iterations = it;
+        d.static_f_hz = f_static;
+        d.dynamic_flags = flags;
+        m = std::move(d);
+    }
+    std::stable_sort(modes.begin(), modes.end(),
+                     [](const BearingMode& a, const BearingMode& b) { return a.f_hz < b.f_hz; });
     return modes;
 }
 

@@ -19,11 +19,20 @@ struct BearingMode {
     double ball_fraction = 0.0;  ///< share of the kinetic energy in the balls [-]
     double axial_fraction = 0.0; ///< share of the ring's kinetic energy in u_z [-]
     Eigen::VectorXd shape;       ///< mass-normalised mode shape (x^T M x = 1)
+    // dynamic contact stiffness only
+    int dynamic_iterations = 0; ///< fixed-point iterations on the mode's frequency (0: static stiffness)
+    double static_f_hz = 0.0;   ///< frequency of the mode with the static contact stiffness [Hz]
+    unsigned dynamic_flags = 0; ///< common::ContactFlag bits of the contacts' frequency responses
 };
 
-/// Modes below f_max_hz [Hz] (at most max_modes), ascending. x: the static equilibrium.
+/// Modes below f_max_hz [Hz] (at most max_modes), ascending. x: the static equilibrium. With
+/// dynamic_stiffness, every mode is solved at its own frequency: starting from the static-stiffness mode, the
+/// stiffness is assembled with the contacts' dynamic stiffness at f (EvalRequest::dynamic_frequency_hz),
+/// the generalized eigenproblem solved, the mode of largest mass-weighted MAC with the previous shape taken
+/// and f updated until it changes by less than 1e-8 relative (at most 30 iterations; throws common::Error
+/// if it does not settle).
 std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::VectorXd& x, double f_max_hz,
-                                     int max_modes = 1000);
+                                     int max_modes = 1000, bool dynamic_stiffness = false);
 
 /// Label of a mode shape.
 BearingMode label_mode(const BearingModel& model, const Eigen::VectorXd& shape, double f_hz);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 namespace bearing {
 
@@ -150,7 +151,11 @@ void write_static(const fs::path& dir, const BearingConfig& cfg, const BearingMo
 
 void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingModel& model,
                  const std::vector<BearingMode>& modes) {
-    common::Table t({"mode", "f_hz", "label", "harmonic", "ball_energy_fraction", "ring_axial_fraction"});
+    const bool dynamic = cfg.contact.dynamic_stiffness;
+    std::vector<std::string> cols{
+        "mode", "f_hz", "label", "harmonic", "ball_energy_fraction", "ring_axial_fraction"};
+    if (dynamic) cols.insert(cols.end(), {"f_static_hz", "dynamic_iterations", "dynamic_notes"});
+    common::Table t(cols);
     std::vector<double> f;
     std::string labels;
     for (std::size_t i = 0; i < modes.size(); ++i) {
@@ -161,6 +166,10 @@ void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingMod
             .add(static_cast<double>(modes[i].harmonic))
             .add(modes[i].ball_fraction)
             .add(modes[i].axial_fraction);
+        if (dynamic)
+            t.add(modes[i].dynamic_iterations > 0 ? modes[i].static_f_hz : modes[i].f_hz)
+                .add(static_cast<double>(modes[i].dynamic_iterations))
+                .add(common::describe_contact_flags(modes[i].dynamic_flags));
         f.push_back(modes[i].f_hz);
         labels += (i ? "," : "") + modes[i].label;
     }
@@ -179,6 +188,16 @@ void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingMod
         h.write("/modes/f_hz", f);
         h.set_attribute("/modes/f_hz", "unit", "Hz");
         h.set_attribute("/modes/f_hz", "labels", labels);
+        if (dynamic) {
+            std::vector<double> fs;
+            for (const auto& m : modes)
+                fs.push_back(m.dynamic_iterations > 0 ? m.static_f_hz : m.f_hz);
+            h.write("/modes/f_static_hz", fs);
+            h.set_attribute("/modes/f_static_hz", "unit", "Hz");
+            h.set_attribute("/modes/f_static_hz", "meaning",
+                            "frequency of each mode with the static contact stiffness (f_hz: with the "
+                            "contacts' dynamic stiffness at the mode's own frequency)");
+        }
         h.write("/modes/shapes", shapes, {modes.size(), static_cast<std::size_t>(model.size())});
         h.set_attribute("/modes/shapes", "meaning",
                         "row i: mass-normalised shape of mode i (state layout of /state/x)");
@@ -215,10 +234,13 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
     // position of the layout without them keep working.
     for (const auto& c : names)
         cols.push_back("mac_" + c);
+    const bool dynamic = cfg.contact.dynamic_stiffness;
+    if (dynamic) cols.push_back("dynamic_notes");
     common::Table t(cols);
     const std::size_t n = sw.points.size(), m = sw.keys.size();
     std::vector<double> speed, flub(n * m), fdry(n * m), mlub(n * m), mdry(n * m), mld(n * m), ai, ao, ain,
         aon, ad, qi, qo, qin, qon, qd, ka;
+    std::vector<std::int32_t> dflags(n * m, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const SweepPoint& p = sw.points[i];
         t.row()
@@ -246,6 +268,15 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         }
         for (std::size_t k = 0; k < m; ++k)
             t.add(std::min({p.mac_lubricated[k], p.mac_dry[k], p.mac_lub_dry[k]}));
+        if (dynamic) {
+            unsigned any = 0;
+            for (std::size_t k = 0; k < m; ++k) {
+                const unsigned fl = k < p.dynamic_flags.size() ? p.dynamic_flags[k] : 0u;
+                any |= fl;
+                dflags[i * m + k] = static_cast<std::int32_t>(fl);
+            }
+            t.add(common::describe_contact_flags(any));
+        }
         speed.push_back(p.speed_rpm);
         ai.push_back(p.alpha_inner);
         ao.push_back(p.alpha_outer);
@@ -268,7 +299,12 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
                                     "steps from the previous speed and of the lubricated vs dry shape (< " +
                                     common::format_value(uncertain_track_mac) +
                                     ": uncertain track); 0 = mode not found at that speed; angles and "
-                                    "loads are means over the balls"));
+                                    "loads are means over the balls" +
+                                    (dynamic ? std::string("; lubricated modes with the contacts' dynamic "
+                                                           "stiffness k(w) at each mode's own frequency "
+                                                           "(contact.stiffness = dynamic), dynamic_notes: "
+                                                           "where that was not possible")
+                                             : std::string())));
     for (const std::vector<double>* v :
          std::initializer_list<const std::vector<double>*>{&speed, &flub, &fdry, &mlub, &mdry, &mld, &ai, &ao,
                                                            &ain, &aon, &ad, &qi, &qo, &qin, &qon, &qd, &ka})
@@ -288,6 +324,14 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         h.write("/modes/mac_lubricated", mlub, {n, m});
         h.write("/modes/mac_dry", mdry, {n, m});
         h.write("/modes/mac_lub_dry", mld, {n, m});
+        if (dynamic) {
+            h.write("/modes/dynamic_flags", std::span<const std::int32_t>(dflags), {n, m});
+            h.set_attribute(
+                "/modes/dynamic_flags", "meaning",
+                "contact.stiffness = dynamic: ContactFlag bits of the contacts' frequency responses "
+                "per speed and mode (256: w above the table's last node, its value used; 512: a "
+                "contact without impedance data kept its static stiffness); 0 = dynamic throughout");
+        }
         h.set_attribute("/modes", "note",
                         "columns follow the 'keys' attribute (names at the dry 0 rpm reference); each mode "
                         "followed from speed to speed by its shape; mac_lubricated/mac_dry: mass-weighted "

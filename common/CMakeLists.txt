@@ -15,6 +15,7 @@ add_library(common
   interpolation.cpp
   ehl_table.cpp
   table_seal.cpp
+  table_impedance.cpp
   table_interpolator.cpp
   table_contact_law.cpp
   ${EHLB_VERSION_CPP})

@@ -19,6 +19,8 @@ std::string describe_contact_flags(unsigned flags) {
         {contact_flag_table_gap, "Delta_inf: a failed table case bridged"},
         {contact_flag_damping_tail, "table damping beyond its M range: power-law tail"},
         {contact_flag_damping_gap, "table damping: a failed case bridged"},
+        {contact_flag_impedance_w_clamped, "impedance: w above the tabulated range, last node used"},
+        {contact_flag_impedance_static, "impedance: not tabulated here, static stiffness used"},
     };
     std::string out;
     for (const auto& [bit, text] : phrases)

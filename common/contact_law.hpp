@@ -22,6 +22,8 @@ enum ContactFlag : unsigned {
     contact_flag_table_gap = 1u << 5,    ///< a single failed table case was bridged by its neighbours in M
     contact_flag_damping_tail = 1u << 6, ///< table damping: M outside its M range, power-law tail C = r M^s
     contact_flag_damping_gap = 1u << 7,  ///< table damping: a single failed case bridged by its neighbours
+    contact_flag_impedance_w_clamped = 1u << 8, ///< impedance: w above the table's last node, its value used
+    contact_flag_impedance_static = 1u << 9,    ///< impedance: not tabulated here, the static spring used
 };
 
 /// One phrase per set bit of a ContactFlag combination, joined by "; " ("" for none).
@@ -39,6 +41,13 @@ struct ContactResponse {
     double total_force(double approach_rate) const { return force + damping * approach_rate; }
 };
 
+/// Frequency response of a lubricated contact at its operating state (from a table's impedance section).
+struct DynamicResponse {
+    double k_ratio = 1.0; ///< dynamic over static stiffness k(w)/k(0) [-]
+    double C = 0.0;       ///< damping C(w) (eq 8 convention, Hertzian units) [-]
+    unsigned flags = contact_flag_none;
+};
+
 /// A contact law of one contact (geometry and materials fixed at construction).
 class ContactLaw {
 public:
@@ -53,6 +62,13 @@ public:
     /// Approach delta [m] at spring force f > 0 [N] and sum velocity u_s >= 0 [m/s] (the explicit
     /// direction of the law, eq 7 for the EHL laws).
     virtual double approach_from_load(double load, double u_s) const = 0;
+    /// Dynamic stiffness ratio and damping at Moes parameters (M, L) and dimensionless angular frequency
+    /// w = omega 2a/u_s [-]; false when the law has no frequency response there (dry, fits, or a table
+    /// without an impedance section or not covering the state).
+    virtual bool dynamic_response([[maybe_unused]] double M, [[maybe_unused]] double L,
+                                  [[maybe_unused]] double w, [[maybe_unused]] DynamicResponse& out) const {
+        return false;
+    }
 };
 
 /// Dry Hertz: f = k_hertz delta^1.5 for delta > 0, zero force and stiffness otherwise, no damping.

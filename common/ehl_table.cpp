@@ -84,12 +84,13 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
     for (double k : tab.kappa_)
         if (k > 1.0) throw Error(where + ": axis kappa has value " + format_value(k) + " > 1");
     const std::vector<std::size_t> dims{tab.kappa_.size(), tab.L_.size(), tab.M_.size()};
-    auto read_d = [&](const char* name) {
+    auto read_dims = [&](const char* name, const std::vector<std::size_t>& d) {
         auto a = f.read_double(name);
-        if (a.dims != dims)
+        if (a.dims != d)
             throw Error(where + ": dataset " + name + " has dimensions that do not match the axes");
         return a.data;
     };
+    auto read_d = [&](const char* name) { return read_dims(name, dims); };
     tab.delta_inf = read_d(t::delta_inf);
     tab.hc = read_d(t::hc);
     tab.hmin = read_d(t::hmin);
@@ -141,6 +142,28 @@ EhlTable EhlTable::read(const std::filesystem::path& path) {
         }
         d.omega = f.attribute_double(t::damping_group, t::attr_omega);
         tab.damping = std::move(d);
+    }
+    if (f.exists(t::impedance_k)) {
+        TableImpedance z;
+        z.w = f.read_double(t::axis_w).data;
+        check_axis(path, "w", z.w, true);
+        if (z.w.front() != 0.0) throw Error(where + ": axis w must start at 0 (the steady limit)");
+        std::vector<std::size_t> dz = dims;
+        dz.push_back(z.w.size());
+        z.k = read_dims(t::impedance_k, dz);
+        z.C = read_dims(t::impedance_C, dz);
+        auto s = f.read_int32(t::impedance_status);
+        if (s.dims != dz)
+            throw Error(where + ": dataset " + std::string(t::impedance_status) + " has wrong dimensions");
+        z.status = s.data;
+        for (std::size_t i = 0; i < z.status.size(); ++i)
+            if (z.status[i] == static_cast<std::int32_t>(t::CaseStatus::converged) &&
+                !(std::isfinite(z.k[i]) && std::isfinite(z.C[i]) && z.k[i] > 0))
+                throw Error(where + ": converged impedance case " + std::to_string(i) +
+                            " has a non-finite or non-positive k");
+        z.amplitude = f.attribute_double(t::impedance_group, t::attr_amplitude);
+        z.grid = f.attribute_int(t::impedance_group, t::attr_impedance_grid);
+        tab.impedance = std::move(z);
     }
     return tab;
 }
@@ -222,6 +245,30 @@ void EhlTable::write(const std::filesystem::path& path) const {
             }
             f.set_attribute(t::damping_group, t::attr_omega, d.omega);
             f.set_attribute(t::damping_group, "layout", layout);
+        }
+        if (impedance) {
+            const TableImpedance& z = *impedance;
+            std::vector<std::size_t> dz = dims;
+            dz.push_back(z.w.size());
+            f.write(t::axis_w, z.w);
+            f.set_attribute(
+                t::axis_w, t::attr_meaning,
+                "angular frequency w of the forced approach Delta_inf + A sin(w T), T = t u_s/(2a); "
+                "w = 0: steady low-frequency limit");
+            auto dsz = [&](const char* name, const std::vector<double>& v, const char* meaning) {
+                f.write(name, clean(v), dz);
+                f.set_attribute(name, t::attr_unit, "-");
+                f.set_attribute(name, t::attr_meaning, meaning);
+            };
+            dsz(t::impedance_k, z.k, "dynamic stiffness: in-phase force amplitude / A (dI/dDelta at w = 0)");
+            dsz(t::impedance_C, z.C, "damping: quadrature force amplitude / (w A), eq 8 convention");
+            f.write(t::impedance_status, std::span<const std::int32_t>(z.status), dz);
+            f.set_attribute(t::impedance_status, t::attr_meaning,
+                            "-1 not computed, 0 converged, 1 max cycles, 2 diverged, 3 invalid input");
+            f.set_attribute(t::impedance_group, t::attr_amplitude, z.amplitude);
+            f.set_attribute(t::impedance_group, t::attr_impedance_grid, z.grid);
+            f.set_attribute(t::impedance_group, "layout",
+                            "dims (kappa, L, M, w), w fastest; valid where status == 0");
         }
     }
     seal_table_file(tmp.path());

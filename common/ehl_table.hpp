@@ -40,6 +40,18 @@ struct TableDamping {
                                              ///< the table predates the dataset [-]
 };
 
+/// Optional impedance section: k(w), C(w) on (kappa, L, M, w), w fastest; w[0] = 0 is the steady limit.
+struct TableImpedance {
+    double amplitude = 0.0;           ///< A of the forced runs [-]
+    std::int64_t grid = 0;            ///< grid of the forced runs
+    std::vector<double> w;            ///< angular frequencies, w[0] = 0, strictly increasing [-]
+    std::vector<double> k;            ///< dynamic stiffness dI/dDelta [-]
+    std::vector<double> C;            ///< damping C(w) [-]
+    std::vector<std::int32_t> status; ///< table::CaseStatus
+    /// Flat index of (table index of (kappa, L, M), w index).
+    std::size_t index(std::size_t table_index, std::size_t iw) const { return table_index * w.size() + iw; }
+};
+
 class EhlTable {
 public:
     EhlTable() = default;
@@ -59,6 +71,7 @@ public:
     std::vector<double> delta_inf, hc, hmin, pmax, residual, wall_s;
     std::vector<std::int32_t> status;
     std::optional<TableDamping> damping;
+    std::optional<TableImpedance> impedance;
 
     /// Number of cases with status converged.
     std::size_t converged_count() const;

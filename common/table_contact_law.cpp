@@ -24,6 +24,10 @@ EhlTableSource::EhlTableSource(EhlTable table, TableRangePolicy policy) : table_
                               "damping C", damping_policy);
         has_damping_ = true;
     }
+    if (table_.impedance) {
+        impedance_ = ImpedanceField(table_, policy);
+        has_impedance_ = true;
+    }
 }
 
 TableContactLaw::TableContactLaw(const HertzGeometry& g, const Lubricant& lub,
@@ -86,6 +90,16 @@ double TableContactLaw::approach_from_load(double load, double u_s) const {
     if (u_s == 0.0) return c;
     const MoesParameters mp = moes_parameters(load, g_.e_prime, g_.Rx, lub_.eta0, lub_.alpha, u_s);
     return source_->delta_inf().evaluate(mp.M, mp.L, g_.kappa).value * c;
+}
+
+bool TableContactLaw::dynamic_response(double M, double L, double w, DynamicResponse& out) const {
+    const ImpedanceField* z = source_->impedance();
+    if (!z || !(M > 0.0) || !z->covers(M, L, g_.kappa)) return false;
+    const ImpedanceSample s = z->evaluate(M, L, g_.kappa, w);
+    out.k_ratio = s.k_ratio;
+    out.C = s.C;
+    out.flags = s.flags;
+    return true;
 }
 
 } // namespace common

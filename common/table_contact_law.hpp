@@ -8,6 +8,7 @@
 
 #include "common/contact_law.hpp"
 #include "common/ehl_table.hpp"
+#include "common/table_impedance.hpp"
 #include "common/table_interpolator.hpp"
 
 #include <filesystem>
@@ -25,12 +26,16 @@ public:
     const TableField& delta_inf() const { return delta_inf_; }
     /// Damping field, if the table has one.
     const TableField* damping() const { return has_damping_ ? &damping_ : nullptr; }
+    /// Impedance field (dynamic stiffness and damping over w), if the table has one.
+    const ImpedanceField* impedance() const { return has_impedance_ ? &impedance_ : nullptr; }
     const std::string& path() const { return path_; }
 
 private:
     EhlTable table_;
     TableField delta_inf_, damping_;
     bool has_damping_ = false;
+    ImpedanceField impedance_;
+    bool has_impedance_ = false;
     std::string path_;
 };
 
@@ -44,6 +49,8 @@ public:
     const HertzGeometry& geometry() const override { return g_; }
     /// Approach [m] at load f [N] and u_s [m/s] (explicit direction of eq 7).
     double approach_from_load(double load, double u_s) const override;
+    /// From the table's impedance section at this contact's kappa.
+    bool dynamic_response(double M, double L, double w, DynamicResponse& out) const override;
 
 private:
     HertzGeometry g_;

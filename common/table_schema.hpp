@@ -45,6 +45,17 @@ inline constexpr const char* damping_estimate_grid =
 inline constexpr const char* damping_group = "/damping";
 inline constexpr const char* attr_omega = "omega"; ///< on /damping: Omega of the runs [-]
 
+// Forced-oscillation (impedance) results, dims (kappa, L, M, w), w fastest: the dynamic stiffness k(w) and
+// damping C(w) of the contact (ehl_tables/contact_impedance.hpp); the node w = 0 is the steady
+// low-frequency limit (k0, C0).
+inline constexpr const char* impedance_group = "/impedance";
+inline constexpr const char* axis_w = "/impedance/w";      ///< angular frequency w (unit T = 2a/u_s) [-]
+inline constexpr const char* impedance_k = "/impedance/k"; ///< dynamic stiffness dI/dDelta [-]
+inline constexpr const char* impedance_C = "/impedance/C"; ///< damping C(w) (eq 8 convention) [-]
+inline constexpr const char* impedance_status = "/impedance/status"; ///< CaseStatus code (int32)
+inline constexpr const char* attr_amplitude = "amplitude"; ///< on /impedance: A of Delta_inf + A sin(w T) [-]
+inline constexpr const char* attr_impedance_grid = "grid"; ///< on /impedance: grid of the forced runs
+
 // Root attributes.
 inline constexpr const char* attr_schema_version = "schema_version";
 inline constexpr const char* attr_format = "format";

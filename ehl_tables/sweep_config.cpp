@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ehl {
@@ -89,6 +90,25 @@ const common::ConfigSchema& sweep_schema() {
             "the refined grid 2 grid - 1 instead");
         s.integer("damping.spring_points", dd.spring_points,
                   "steady solves of the self-consistent spring per grid", 2, 20);
+        // [impedance] follows [damping]; both are cut from the fingerprint when disabled
+        const ImpedanceSweep di;
+        s.boolean("impedance.enabled", false,
+                  "compute the impedance section /impedance/* (dynamic stiffness k(w) and damping C(w)) "
+                  "from forced oscillations");
+        s.real_list("impedance.w", std::vector<double>{0.5, 1.0, 2.0}, "",
+                    "angular frequencies w > 0 of the forced runs, strictly increasing (unit T = 2a/u_s; "
+                    "the steady limit w = 0 is always added)",
+                    0.01, 100.0);
+        s.real_list("impedance.kappa", std::vector<double>{1.0}, "",
+                    "ellipticities with impedance jobs (each must be on axes.kappa)", 0.03, 1.0);
+        s.real("impedance.M_min", di.M_min, "", "smallest M of the impedance jobs", 0.0, 1e9);
+        s.real("impedance.M_max", di.M_max, "", "largest M of the impedance jobs", 0.0, 1e9, true);
+        s.real("impedance.L_min", di.L_min, "", "smallest L of the impedance jobs", 0.0, 100.0);
+        s.real("impedance.L_max", di.L_max, "", "largest L of the impedance jobs", 0.0, 100.0);
+        s.integer("impedance.grid", 0, "grid of the forced runs (0 = solver.grid)", 0, 4097);
+        s.real("impedance.amplitude", di.amplitude, "", "amplitude A of the forced approach", 0.0, 0.2, true);
+        s.integer("impedance.fit_periods", di.fit_periods, "whole periods in the harmonic fit window", 1,
+                  100);
         return s;
     }();
     return schema;
@@ -99,6 +119,14 @@ namespace {
 void check_increasing(const common::Config& cfg, const std::string& key, const std::vector<double>& v) {
     for (std::size_t i = 1; i < v.size(); ++i)
         if (!(v[i] > v[i - 1])) cfg.fail(key, "must be strictly increasing");
+}
+
+/// Index of kappa value k on the axis; fails naming `key` if it is not there.
+std::size_t kappa_index(const common::Config& cfg, const std::string& key, const std::vector<double>& axis,
+                        double k) {
+    for (std::size_t i = 0; i < axis.size(); ++i)
+        if (std::fabs(axis[i] - k) <= 1e-12 * axis[i]) return i;
+    cfg.fail(key, "value " + common::format_value(k) + " is not on axes.kappa");
 }
 
 SweepConfig build(const common::Config& cfg, const std::string& source) {
@@ -177,14 +205,8 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
                                           std::to_string(d.kappa.size()) + "), not " +
                                           std::to_string(d.L_min.size()));
         std::vector<std::size_t> ks;
-        for (double k : d.kappa) {
-            std::size_t ik = s.kappa.size();
-            for (std::size_t i = 0; i < s.kappa.size(); ++i)
-                if (std::fabs(s.kappa[i] - k) <= 1e-12 * s.kappa[i]) ik = i;
-            if (ik == s.kappa.size())
-                cfg.fail("damping.kappa", "value " + common::format_value(k) + " is not on axes.kappa");
-            ks.push_back(ik);
-        }
+        for (double k : d.kappa)
+            ks.push_back(kappa_index(cfg, "damping.kappa", s.kappa, k));
         for (std::size_t j = 0; j < ks.size(); ++j) {
             const double L_lo = d.L_min.size() == 1 ? d.L_min[0] : d.L_min[j];
             for (std::size_t iL = 0; iL < s.L.size(); ++iL)
@@ -194,6 +216,36 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
         }
         if (s.damping_cases.empty())
             cfg.fail("damping.enabled", "no (kappa, L, M) case lies in the damping ranges");
+    }
+    ImpedanceSweep& zi = s.impedance;
+    zi.enabled = cfg.boolean("impedance.enabled");
+    zi.w = cfg.real_list("impedance.w");
+    zi.kappa = cfg.real_list("impedance.kappa");
+    zi.M_min = cfg.real("impedance.M_min");
+    zi.M_max = cfg.real("impedance.M_max");
+    zi.L_min = cfg.real("impedance.L_min");
+    zi.L_max = cfg.real("impedance.L_max");
+    zi.grid = static_cast<int>(cfg.integer("impedance.grid"));
+    zi.amplitude = cfg.real("impedance.amplitude");
+    zi.fit_periods = static_cast<int>(cfg.integer("impedance.fit_periods"));
+    if (zi.enabled) {
+        const int g = zi.grid > 0 ? zi.grid : p.grid;
+        if (!is_multigrid_size(g)) cfg.fail("impedance.grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
+        if (zi.w.empty()) cfg.fail("impedance.w", "must hold at least one frequency");
+        check_increasing(cfg, "impedance.w", zi.w);
+        check_increasing(cfg, "impedance.kappa", zi.kappa);
+        if (!(zi.M_max >= zi.M_min)) cfg.fail("impedance.M_max", "must not be below impedance.M_min");
+        if (!(zi.L_max >= zi.L_min)) cfg.fail("impedance.L_max", "must not be below impedance.L_min");
+        for (double k : zi.kappa) {
+            const std::size_t ik = kappa_index(cfg, "impedance.kappa", s.kappa, k);
+            for (std::size_t iL = 0; iL < s.L.size(); ++iL)
+                for (std::size_t iM = 0; iM < s.M.size(); ++iM)
+                    if (s.L[iL] >= zi.L_min && s.L[iL] <= zi.L_max && s.M[iM] >= zi.M_min &&
+                        s.M[iM] <= zi.M_max)
+                        s.impedance_cases.push_back((ik * s.L.size() + iL) * s.M.size() + iM);
+        }
+        if (s.impedance_cases.empty())
+            cfg.fail("impedance.enabled", "no (kappa, L, M) case lies in the impedance ranges");
     }
     s.domain_rule = "ehl::default_domain(M, L, kappa) (steady_solver.cpp): inlet enlarged for small M";
     // Every case must be a valid solver input.
@@ -212,17 +264,21 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
                                         ") is not a valid solver input: " + e.what());
                 }
             }
-    s.effective_toml = cfg.to_toml();
-    s.stiffness_toml = without_damping_section(s.effective_toml);
-    // stiffness-only sweeps keep the config text (and journal fingerprint) of earlier versions
-    if (!d.enabled) s.effective_toml = s.stiffness_toml;
+    const std::string full = cfg.to_toml();
+    s.stiffness_toml = without_damping_section(full);
+    // sweeps without damping or impedance keep the config text (and journal fingerprint) of earlier versions
+    const auto damping_at = full.find("\n[damping]\n"), impedance_at = full.find("\n[impedance]\n");
+    s.effective_toml = s.stiffness_toml;
+    if (d.enabled) s.effective_toml += full.substr(damping_at, impedance_at - damping_at);
+    if (zi.enabled) s.effective_toml += full.substr(impedance_at);
     return s;
 }
 
 } // namespace
 
 std::string without_damping_section(const std::string& effective_toml) {
-    return effective_toml.substr(0, effective_toml.find("\n[damping]\n"));
+    return effective_toml.substr(
+        0, std::min(effective_toml.find("\n[damping]\n"), effective_toml.find("\n[impedance]\n")));
 }
 
 std::string SweepConfig::grid_rule() const {

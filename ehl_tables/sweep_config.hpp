@@ -34,6 +34,28 @@ struct DampingSweep {
     int spring_points = 5;       ///< steady solves of the self-consistent spring per grid [-]
 };
 
+/// Optional impedance section of a sweep (`[impedance]`): forced oscillations (contact_impedance.hpp) at the
+/// frequencies w for the kappa values listed, over the axes' (L, M) within [M_min, M_max] x [L_min, L_max],
+/// plus the steady low-frequency limit (w = 0). One job per (kappa, L, M, w).
+struct ImpedanceSweep {
+    bool enabled = false;      ///< compute /impedance/* (default false)
+    std::vector<double> w;     ///< angular frequencies > 0, strictly increasing (the node 0 is added) [-]
+    std::vector<double> kappa; ///< ellipticities (subset of axes.kappa) [-]
+    double M_min = 0.0;        ///< smallest M [-]
+    double M_max = 1e9;        ///< largest M [-]
+    double L_min = 0.0;        ///< smallest L [-]
+    double L_max = 100.0;      ///< largest L [-]
+    int grid = 0;              ///< grid of the forced runs (0 = solver.grid) [-]
+    double amplitude = 0.02;   ///< A of Delta_inf + A sin(w T) [-]
+    int fit_periods = 2;       ///< whole periods in the harmonic fit window [-]
+    /// Axis of the table: 0 followed by w.
+    std::vector<double> axis() const {
+        std::vector<double> a{0.0};
+        a.insert(a.end(), w.begin(), w.end());
+        return a;
+    }
+};
+
 struct SweepConfig {
     std::vector<double> M;     ///< load parameters, strictly increasing [-]
     std::vector<double> L;     ///< lubricant parameters, strictly increasing [-]
@@ -46,23 +68,29 @@ struct SweepConfig {
     int grid_for(double M) const { return fine_grid > 0 && M >= fine_grid_M ? fine_grid : solver.grid; }
     /// Text of the grid rule recorded in the table.
     std::string grid_rule() const;
-    DampingSweep damping;                   ///< optional damping section
-    std::vector<std::size_t> damping_cases; ///< flat table indices (kappa, L, M) of the damping jobs
-    std::string domain_rule;                ///< description of the domain rule recorded in the table
-    std::string effective_toml; ///< every key, as used (the [damping] section only when enabled, so the
-                                ///< fingerprint of a stiffness-only sweep is that of earlier versions)
+    DampingSweep damping;                     ///< optional damping section
+    std::vector<std::size_t> damping_cases;   ///< flat table indices (kappa, L, M) of the damping jobs
+    ImpedanceSweep impedance;                 ///< optional impedance section
+    std::vector<std::size_t> impedance_cases; ///< flat table indices (kappa, L, M) with impedance jobs
+    std::string domain_rule;                  ///< description of the domain rule recorded in the table
+    std::string effective_toml; ///< every key, as used (the [damping] and [impedance] sections only when
+                                ///< enabled, so the fingerprint of a sweep without them is that of earlier
+                                ///< versions)
     std::string stiffness_toml; ///< effective_toml without [damping]: what a reusable stiffness table records
     std::string source;         ///< config file name
     /// Steady (stiffness) cases: one per table entry.
     std::size_t stiffness_cases() const { return M.size() * L.size() * kappa.size(); }
-    /// All jobs of the sweep: the stiffness cases (job = table index), then the damping jobs.
-    std::size_t cases() const { return stiffness_cases() + damping_cases.size(); }
+    /// Impedance jobs: (1 + w.size()) per impedance case.
+    std::size_t impedance_jobs() const { return impedance_cases.size() * (impedance.w.size() + 1); }
+    /// All jobs of the sweep: the stiffness cases (job = table index), the damping jobs, the impedance jobs.
+    std::size_t cases() const { return stiffness_cases() + damping_cases.size() + impedance_jobs(); }
 };
 
 /// The sweep config schema (every key with unit, default, range, doc).
 const common::ConfigSchema& sweep_schema();
 
-/// An effective sweep config text without its [damping] section (what a reusable stiffness table records).
+/// An effective sweep config text without its [damping] and [impedance] sections (what a reusable stiffness
+/// table records).
 std::string without_damping_section(const std::string& effective_toml);
 
 /// Reads and validates a sweep config; throws common::Error naming the key and its file position.

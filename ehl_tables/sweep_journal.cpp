@@ -55,6 +55,14 @@ std::string to_json_line(const CaseRecord& r) {
         j["space_part"] = r.space_part;
         j["fit_rms"] = r.fit_rms;
         j["space_grid"] = r.space_grid;
+    } else if (r.spec.kind == CaseKind::impedance) {
+        j["kind"] = "impedance";
+        j["ti"] = r.spec.table_index;
+        j["iw"] = r.spec.iw;
+        j["w"] = r.spec.w;
+        j["k"] = r.k;
+        j["C"] = r.C;
+        j["fit_rms"] = r.fit_rms;
     }
     return j.dump() + "\n";
 }
@@ -81,7 +89,15 @@ bool from_json_line(const std::string& line, CaseRecord& r) {
         r.reason = j.at("reason").get<std::string>();
         r.spec.kind = CaseKind::stiffness;
         r.spec.table_index = r.spec.index;
-        if (j.contains("kind")) {
+        if (j.contains("kind") && j.at("kind").get<std::string>() == "impedance") {
+            r.spec.kind = CaseKind::impedance;
+            r.spec.table_index = j.at("ti").get<std::size_t>();
+            r.spec.iw = j.at("iw").get<std::size_t>();
+            r.spec.w = j.at("w").get<double>();
+            r.k = j.at("k").get<double>();
+            r.C = j.at("C").get<double>();
+            r.fit_rms = j.at("fit_rms").get<double>();
+        } else if (j.contains("kind")) {
             if (j.at("kind").get<std::string>() != "damping") return false;
             r.spec.kind = CaseKind::damping;
             r.spec.table_index = j.at("ti").get<std::size_t>();

@@ -286,17 +286,21 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
             std::filesystem::remove(common::temporary_path_for(out).string() + ".probe");
             std::vector<CaseRecord> seed;
             std::size_t seeded_stiffness = 0;
-            if (o.resume && (!o.stiffness_from.empty() || !o.damping_from.empty()))
-                throw common::Error(
-                    std::string(o.stiffness_from.empty() ? "--damping-from" : "--stiffness-from") +
-                    " is for a new sweep; --resume continues from the journal");
-            if (!o.retry_failed.empty() && o.stiffness_from.empty() && o.damping_from.empty())
-                throw common::Error(
-                    "--retry-failed " + o.retry_failed +
-                    ": needs --stiffness-from or --damping-from (the table whose failed cases "
-                    "are recomputed)");
+            const bool seeded =
+                !o.stiffness_from.empty() || !o.damping_from.empty() || !o.impedance_from.empty();
+            if (o.resume && seeded)
+                throw common::Error(std::string(!o.stiffness_from.empty() ? "--stiffness-from"
+                                                : !o.damping_from.empty() ? "--damping-from"
+                                                                          : "--impedance-from") +
+                                    " is for a new sweep; --resume continues from the journal");
+            if (!o.retry_failed.empty() && !seeded)
+                throw common::Error("--retry-failed " + o.retry_failed +
+                                    ": needs --stiffness-from, --damping-from or --impedance-from (the table "
+                                    "whose failed cases "
+                                    "are recomputed)");
             const bool retry_stiffness = o.retry_failed == "stiffness" || o.retry_failed == "all";
             const bool retry_damping = o.retry_failed == "damping" || o.retry_failed == "all";
+            const bool retry_impedance = o.retry_failed == "impedance" || o.retry_failed == "all";
             // a failed case (not converged and not flagged: flagged values are computed, their quality
             // flag would not change) is left out of the seed, so the sweep computes it again
             auto failed = [](const CaseRecord& r) {
@@ -329,6 +333,24 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
                 else
                     std::fprintf(stderr, "sweep: %zu of %zu damping jobs taken from %s\n",
                                  reuse.records.size(), cfg.damping_cases.size(), o.damping_from.c_str());
+                seed.insert(seed.end(), std::make_move_iterator(reuse.records.begin()),
+                            std::make_move_iterator(reuse.records.end()));
+            }
+            if (!o.impedance_from.empty()) {
+                ImpedanceReuse reuse = impedance_records_from_table(
+                    cfg, common::EhlTable::read(o.impedance_from), o.impedance_from);
+                if (retry_impedance) {
+                    const std::size_t n = reuse.records.size();
+                    reuse.records.erase(std::remove_if(reuse.records.begin(), reuse.records.end(), failed),
+                                        reuse.records.end());
+                    retried += n - reuse.records.size();
+                }
+                if (!reuse.not_reused.empty())
+                    std::fprintf(stderr, "sweep: no impedance jobs taken from %s: %s\n",
+                                 o.impedance_from.c_str(), reuse.not_reused.c_str());
+                else
+                    std::fprintf(stderr, "sweep: %zu of %zu impedance jobs taken from %s\n",
+                                 reuse.records.size(), cfg.impedance_jobs(), o.impedance_from.c_str());
                 seed.insert(seed.end(), std::make_move_iterator(reuse.records.begin()),
                             std::make_move_iterator(reuse.records.end()));
             }

@@ -19,8 +19,9 @@ struct SweepOptions {
     bool resume = false;                ///< continue an interrupted sweep from its journal
     std::string stiffness_from; ///< finished table whose stiffness cases are reused (a damping-only run)
     std::string damping_from;   ///< finished table whose damping jobs are reused (same damping run settings)
-    std::string retry_failed;   ///< "", "stiffness", "damping" or "all": failed cases of that kind in the
-                                ///< --stiffness-from / --damping-from table are recomputed, not reused
+    std::string impedance_from; ///< finished table whose impedance jobs are reused (same forced-run settings)
+    std::string retry_failed;   ///< "", "stiffness", "damping", "impedance" or "all": failed cases of that
+                                ///< kind in the --*-from tables are recomputed, not reused
 };
 
 /// Runs or resumes the sweep on all ranks of MPI_COMM_WORLD (a single process without mpirun). Returns

@@ -2,10 +2,12 @@
 
 #include "common/error.hpp"
 #include "common/version.hpp"
+#include "ehl_tables/contact_impedance.hpp"
 #include "ehl_tables/damping_fit.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <map>
 #include <set>
@@ -30,6 +32,13 @@ std::vector<CaseSpec> enumerate_cases(const SweepConfig& cfg) {
         const std::size_t ik = ti / nLM, iL = (ti % nLM) / cfg.M.size(), iM = ti % cfg.M.size();
         v.push_back({i++, ik, iL, iM, cfg.M[iM], cfg.L[iL], cfg.kappa[ik], CaseKind::damping, ti});
     }
+    const std::vector<double> w = cfg.impedance.axis();
+    for (std::size_t ti : cfg.impedance_cases) {
+        const std::size_t ik = ti / nLM, iL = (ti % nLM) / cfg.M.size(), iM = ti % cfg.M.size();
+        for (std::size_t iw = 0; iw < w.size(); ++iw)
+            v.push_back(
+                {i++, ik, iL, iM, cfg.M[iM], cfg.L[iL], cfg.kappa[ik], CaseKind::impedance, ti, iw, w[iw]});
+    }
     return v;
 }
 
@@ -37,7 +46,12 @@ std::vector<std::size_t> schedule_order(const SweepConfig& cfg, const std::vecto
     const std::vector<CaseSpec> all = enumerate_cases(cfg);
     std::vector<std::size_t> order = pending;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        if (all[a].kind != all[b].kind) return all[a].kind == CaseKind::damping;
+        auto rank = [](CaseKind k) { return k == CaseKind::damping ? 0 : k == CaseKind::impedance ? 1 : 2; };
+        if (all[a].kind != all[b].kind) return rank(all[a].kind) < rank(all[b].kind);
+        if (all[a].kind == CaseKind::impedance && all[a].iw != all[b].iw) {
+            if (all[a].iw == 0 || all[b].iw == 0) return all[a].iw != 0; // steady limits (cheap) last
+            return all[a].iw < all[b].iw;
+        }
         if (all[a].iM != all[b].iM) return all[a].iM > all[b].iM;
         return all[a].ik < all[b].ik;
     });
@@ -123,10 +137,58 @@ CaseRecord run_damping_case(const SweepConfig& cfg, const CaseSpec& spec) {
     return r;
 }
 
+/// An impedance job: k, C at one w by forced oscillation, or the steady limit at w = 0.
+CaseRecord run_impedance_case(const SweepConfig& cfg, const CaseSpec& spec) {
+    const auto t0 = std::chrono::steady_clock::now();
+    CaseRecord r;
+    r.spec = spec;
+    r.attempts = 1;
+    const ImpedanceSweep& z = cfg.impedance;
+    ImpedanceSettings st;
+    TransientProblem& p = st.run;
+    p.steady = problem_of(cfg, spec);
+    if (z.grid > 0) p.steady.grid = z.grid;
+    p.tol_force = impedance_tol_force;
+    p.tol_residual = impedance_tol_residual;
+    p.lift = 0.0;
+    st.amplitude = z.amplitude;
+    st.fit_periods = z.fit_periods;
+    try {
+        if (spec.iw == 0) {
+            const LowFrequencyResponse lf = low_frequency_response(p);
+            r.k = lf.k0;
+            r.C = lf.C0;
+            r.delta_inf = lf.delta_inf;
+            r.status = static_cast<std::int32_t>(lf.converged ? t::CaseStatus::converged
+                                                              : t::CaseStatus::max_cycles);
+            r.reason = lf.reason;
+        } else {
+            st.w = spec.w;
+            const ImpedancePoint ip = measure_impedance(st);
+            r.k = ip.k;
+            r.C = ip.C;
+            r.fit_rms = ip.fit_rms;
+            r.delta_inf = ip.delta_inf;
+            const bool ok = ip.converged && std::isfinite(ip.k) && std::isfinite(ip.C) && ip.k > 0;
+            r.status = static_cast<std::int32_t>(ok ? t::CaseStatus::converged : t::CaseStatus::max_cycles);
+            r.reason = ok ? "" : (ip.reason.empty() ? "non-finite or non-positive k" : ip.reason);
+        }
+        if (r.status == static_cast<std::int32_t>(t::CaseStatus::converged)) r.reason.clear();
+    } catch (const common::Error& e) { // invalid input of this case (as for the steady cases)
+        r.status = static_cast<std::int32_t>(t::CaseStatus::invalid_input);
+        r.reason = e.what();
+    }
+    if (!std::isfinite(r.k)) r.k = 0.0; // the journal holds finite numbers; the status says why
+    if (!std::isfinite(r.C)) r.C = 0.0;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
 } // namespace
 
 CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec) {
     if (spec.kind == CaseKind::damping) return run_damping_case(cfg, spec);
+    if (spec.kind == CaseKind::impedance) return run_impedance_case(cfg, spec);
     const auto t0 = std::chrono::steady_clock::now();
     CaseRecord r;
     r.spec = spec;
@@ -180,6 +242,7 @@ std::map<std::string, std::string> failure_reasons(const std::string& failures, 
     std::istringstream lines(failures);
     const std::string tag = "damping: ";
     for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("impedance: ", 0) == 0) continue;
         const bool is_damping = line.rfind(tag, 0) == 0;
         if (is_damping != damping) continue;
         if (damping) line = line.substr(tag.size());
@@ -308,6 +371,74 @@ DampingReuse damping_records_from_table(const SweepConfig& cfg, const common::Eh
     return out;
 }
 
+ImpedanceReuse impedance_records_from_table(const SweepConfig& cfg, const common::EhlTable& tab,
+                                            const std::string& source) {
+    require_same_stiffness_config(cfg, tab, "--impedance-from", source);
+    ImpedanceReuse out;
+    if (!cfg.impedance.enabled) {
+        out.not_reused = "the sweep config has no enabled [impedance] section";
+        return out;
+    }
+    if (!tab.impedance) {
+        out.not_reused = "the table has no impedance section";
+        return out;
+    }
+    const common::TableImpedance& z = *tab.impedance;
+    const int grid = cfg.impedance.grid > 0 ? cfg.impedance.grid : cfg.solver.grid;
+    std::string diff;
+    if (z.grid != grid) diff += "impedance.grid";
+    if (z.amplitude != cfg.impedance.amplitude)
+        diff += diff.empty() ? "impedance.amplitude" : ", impedance.amplitude";
+    {
+        const std::string key = "\n[impedance]\n";
+        const auto a = tab.meta.sweep_config.find(key), b = cfg.effective_toml.find(key);
+        auto periods = [&](const std::string& text, std::size_t at) {
+            const auto k = text.find("\nfit_periods = ", at);
+            return k == std::string::npos ? std::string() : text.substr(k, text.find('\n', k + 1) - k);
+        };
+        if (a == std::string::npos || periods(tab.meta.sweep_config, a) != periods(cfg.effective_toml, b))
+            diff += diff.empty() ? "impedance.fit_periods" : ", impedance.fit_periods";
+    }
+    if (!diff.empty()) {
+        out.not_reused = "its forced runs used other settings (" + diff + ")";
+        return out;
+    }
+    // failure lines "impedance: <failure_key>w = <w>: <status> (<reason>)"
+    std::map<std::string, std::string> reasons;
+    {
+        std::istringstream lines(tab.meta.failures);
+        const std::string tag = "impedance: ";
+        for (std::string line; std::getline(lines, line);) {
+            if (line.rfind(tag, 0) != 0) continue;
+            const auto wpos = line.find(": w = ");
+            const auto colon = wpos == std::string::npos ? wpos : line.find(": ", wpos + 2);
+            const auto open = colon == std::string::npos ? colon : line.find(" (", colon);
+            if (open == std::string::npos || line.back() != ')') continue;
+            reasons[line.substr(tag.size(), colon + 2 - tag.size())] =
+                line.substr(open + 2, line.size() - open - 3);
+        }
+    }
+    for (const CaseSpec& c : enumerate_cases(cfg)) {
+        if (c.kind != CaseKind::impedance) continue;
+        const auto it = std::find(z.w.begin(), z.w.end(), c.w);
+        if (it == z.w.end()) continue;
+        const std::size_t j = z.index(c.table_index, static_cast<std::size_t>(it - z.w.begin()));
+        if (z.status[j] == static_cast<std::int32_t>(t::CaseStatus::not_computed)) continue;
+        CaseRecord r;
+        r.spec = c;
+        r.status = z.status[j];
+        r.k = z.k[j];
+        r.C = z.C[j];
+        r.attempts = 1;
+        if (r.status != static_cast<std::int32_t>(t::CaseStatus::converged)) {
+            const auto f = reasons.find(failure_key(c) + "w = " + common::format_value(c.w) + ": ");
+            r.reason = f != reasons.end() ? f->second : "";
+        }
+        out.records.push_back(std::move(r));
+    }
+    return out;
+}
+
 common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRecord>& records) {
     common::EhlTable tab(cfg.M, cfg.L, cfg.kappa);
     if (cfg.damping.enabled) {
@@ -319,6 +450,16 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
         d.estimate_grid.assign(tab.size(), 0);
         d.status.assign(tab.size(), static_cast<std::int32_t>(t::CaseStatus::not_computed));
         tab.damping = std::move(d);
+    }
+    if (cfg.impedance.enabled) {
+        common::TableImpedance z;
+        z.amplitude = cfg.impedance.amplitude;
+        z.grid = cfg.impedance.grid > 0 ? cfg.impedance.grid : cfg.solver.grid;
+        z.w = cfg.impedance.axis();
+        z.k.assign(tab.size() * z.w.size(), 0.0);
+        z.C.assign(tab.size() * z.w.size(), 0.0);
+        z.status.assign(tab.size() * z.w.size(), static_cast<std::int32_t>(t::CaseStatus::not_computed));
+        tab.impedance = std::move(z);
     }
     for (const CaseRecord& r : records) {
         const std::size_t i = r.spec.table_index;
@@ -333,6 +474,16 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
             tab.damping->fit_rms[i] = r.fit_rms;
             tab.damping->estimate_grid[i] = r.space_grid;
             tab.damping->status[i] = r.status;
+            continue;
+        }
+        if (r.spec.kind == CaseKind::impedance) {
+            if (!tab.impedance || r.spec.iw >= tab.impedance->w.size())
+                throw common::Error("sweep: impedance record for case " + std::to_string(i) +
+                                    " outside the config's [impedance] section");
+            const std::size_t j = tab.impedance->index(i, r.spec.iw);
+            tab.impedance->k[j] = r.k;
+            tab.impedance->C[j] = r.C;
+            tab.impedance->status[j] = r.status;
             continue;
         }
         tab.status[i] = r.status;
@@ -360,9 +511,13 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
     m.sweep_config = cfg.effective_toml;
     for (const CaseRecord& r : records)
         if (r.status != static_cast<std::int32_t>(t::CaseStatus::converged))
-            m.failures += std::string(r.spec.kind == CaseKind::damping ? "damping: " : "") +
-                          failure_key(r.spec) + t::to_string(static_cast<t::CaseStatus>(r.status)) + " (" +
-                          r.reason + ")\n";
+            m.failures += std::string(r.spec.kind == CaseKind::damping     ? "damping: "
+                                      : r.spec.kind == CaseKind::impedance ? "impedance: "
+                                                                           : "") +
+                          failure_key(r.spec) +
+                          (r.spec.kind == CaseKind::impedance ? "w = " + common::format_value(r.spec.w) + ": "
+                                                              : std::string()) +
+                          t::to_string(static_cast<t::CaseStatus>(r.status)) + " (" + r.reason + ")\n";
     return tab;
 }
 

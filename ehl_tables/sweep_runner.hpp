@@ -15,6 +15,7 @@ namespace ehl {
 enum class CaseKind {
     stiffness = 0, ///< steady solve: /stiffness/*
     damping = 1,   ///< transient runs with the damping fit and its error estimate: /damping/* (issue 6)
+    impedance = 2, ///< one forced oscillation (or, at w = 0, the steady limit): /impedance/*
 };
 
 /// One job of the sweep: a steady case of the table grid, or a damping case.
@@ -24,6 +25,8 @@ struct CaseSpec {
     double M = 0, L = 0, kappa = 0;
     CaseKind kind = CaseKind::stiffness;
     std::size_t table_index = 0; ///< flat table index (kappa, L, M), M fastest
+    std::size_t iw = 0;          ///< impedance jobs: index on the table's w axis (0: steady limit)
+    double w = 0;                ///< impedance jobs: angular frequency [-]
 };
 
 /// Result of one job as journaled.
@@ -39,20 +42,24 @@ struct CaseRecord {
     double time_part = 0, space_part = 0; ///< its temporal and spatial parts [-]
     int space_grid = 0;                   ///< grid of the spatial-estimate run (0 = none) [-]
     double fit_rms = 0;                   ///< rms misfit of the base fit [-]
+    // impedance jobs (C above holds C(w))
+    double k = 0; ///< dynamic stiffness k(w) [-]
 };
 
 /// All cases in table order.
 std::vector<CaseSpec> enumerate_cases(const SweepConfig& cfg);
 
-/// Order in which cases are handed out: damping jobs first (each costs ~100 steady solves), then largest M
-/// first (the slow high-load cases start early, so they do not stall the end of the sweep), then smaller
-/// kappa first.
+/// Order in which cases are handed out: damping jobs first (each costs ~100 steady solves), then impedance
+/// jobs (lowest w first: the longest runs), then largest M first (the slow high-load cases start early, so
+/// they do not stall the end of the sweep), then smaller kappa first.
 std::vector<std::size_t> schedule_order(const SweepConfig& cfg, const std::vector<std::size_t>& pending);
 
 /// Runs one case. The first attempt starts from scratch (so results do not depend on which rank ran
 /// what); a failed case is retried once from its neighbour in M (solved from scratch, so also
 /// deterministic) when cfg.retry. Never throws for solver failures. A damping job runs
-/// ehl::estimate_damping with the [damping] settings (deterministic too).
+/// ehl::estimate_damping with the [damping] settings (deterministic too); an impedance job
+/// ehl::measure_impedance at its w (tight step tolerances, impedance_tol_force), or at w = 0
+/// ehl::low_frequency_response.
 CaseRecord run_case(const SweepConfig& cfg, const CaseSpec& spec);
 
 /// The stiffness records of a finished table made by a sweep with the same axes and solver settings (the
@@ -83,6 +90,19 @@ struct DampingReuse {
 /// the numerical part is not in the table and stays 0 in these records.
 DampingReuse damping_records_from_table(const SweepConfig& cfg, const common::EhlTable& table,
                                         const std::string& source);
+
+/// Impedance jobs of cfg already present in a finished table (`ehl_tables sweep --impedance-from`).
+struct ImpedanceReuse {
+    std::vector<CaseRecord> records; ///< k, C, status per (case, w) found in the table (by equal w)
+    std::string not_reused;          ///< why none were taken (empty if the settings matched)
+};
+
+/// The impedance records of a finished table for the impedance jobs of cfg that it holds (same w value).
+/// Throws common::Error naming `source` unless the table's axes and solver settings equal cfg's; gives none,
+/// with the reason, if cfg has no enabled [impedance] section or the table's forced runs used another grid,
+/// amplitude or fit window.
+ImpedanceReuse impedance_records_from_table(const SweepConfig& cfg, const common::EhlTable& table,
+                                            const std::string& source);
 
 /// The table of a sweep from its records (missing cases stay not_computed).
 common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRecord>& records);

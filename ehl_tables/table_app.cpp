@@ -28,6 +28,7 @@ struct TableCommands::State {
     CLI::App* fit_cmd = nullptr;
     std::string lookup_path;
     double lookup_M = 0.0, lookup_L = 0.0, lookup_kappa = 1.0;
+    std::vector<double> lookup_w;
     bool lookup_json = false;
     CLI::App* lookup_cmd = nullptr;
 };
@@ -58,10 +59,18 @@ TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
             "--stiffness-from, a run that adds damping values; may equal --out")
         ->check(CLI::ExistingFile);
     s.sweep_cmd
-        ->add_option("--retry-failed", s.sweep.retry_failed,
-                     "with --stiffness-from / --damping-from: do not reuse the failed cases of this kind "
-                     "(stiffness | damping | all) but compute them again, e.g. after a solver improvement")
-        ->check(CLI::IsMember({"stiffness", "damping", "all"}));
+        ->add_option("--impedance-from", s.sweep.impedance_from,
+                     "reuse the impedance jobs (k, C at each w) this finished table holds (same axes, solver "
+                     "and [impedance] grid, amplitude and fit_periods; kappa, w and the M, L ranges may "
+                     "change) and compute only the new ones; may equal --out")
+        ->check(CLI::ExistingFile);
+    s.sweep_cmd
+        ->add_option(
+            "--retry-failed", s.sweep.retry_failed,
+            "with --stiffness-from / --damping-from / --impedance-from: do not reuse the failed cases "
+            "of this kind (stiffness | damping | impedance | all) but compute them again, e.g. after "
+            "a solver improvement")
+        ->check(CLI::IsMember({"stiffness", "damping", "impedance", "all"}));
     s.sweep_cmd
         ->add_option("--set", s.sweep.overrides, "override a config key: --set solver.grid=65 (repeatable)")
         ->allow_extra_args(false)
@@ -78,12 +87,19 @@ TableCommands::TableCommands(CLI::App& app) : s_(std::make_unique<State>()) {
     s.fit_cmd->add_option("--M-min", s.fit_M_min, "smallest M used in the fits")->capture_default_str();
     s.fit_cmd->add_option("--M-max", s.fit_M_max, "largest M used in the fits")->capture_default_str();
     s.lookup_cmd = app.add_subcommand(
-        "lookup", "interpolate a table at one (M, L, kappa) as the bearing simulator does: Delta_inf, "
-                  "d Delta_inf/d ln M, the damping C where the table has it, and the flags");
+        "lookup",
+        "interpolate a table at one (M, L, kappa) as the bearing simulator does: Delta_inf, "
+        "d Delta_inf/d ln M, the damping C where the table has it, the impedance k(w)/k(0), C(w) at "
+        "--w, and the flags");
     s.lookup_cmd->add_option("table", s.lookup_path, "table (HDF5)")->required()->check(CLI::ExistingFile);
     s.lookup_cmd->add_option("--M", s.lookup_M, "Moes load parameter M [-]")->required();
     s.lookup_cmd->add_option("--L", s.lookup_L, "Moes lubricant parameter L [-]")->required();
     s.lookup_cmd->add_option("--kappa", s.lookup_kappa, "ellipticity a/b [-]")->required();
+    s.lookup_cmd
+        ->add_option("--w", s.lookup_w,
+                     "angular frequencies w = omega 2a/u_s [-] at which to interpolate the impedance section "
+                     "(list)")
+        ->delimiter(',');
     s.lookup_cmd->add_flag("--json", s.lookup_json, "print one JSON object");
 }
 
@@ -91,11 +107,23 @@ TableCommands::~TableCommands() = default;
 
 namespace {
 
-int run_lookup(const std::string& path, double M, double L, double kappa, bool json) {
+int run_lookup(const std::string& path, double M, double L, double kappa, const std::vector<double>& ws,
+               bool json) {
     common::require_positive("M", M);
     common::require_non_negative("L", L);
     common::require_range("kappa", kappa, 0.0, 1.0);
+    for (double w : ws)
+        common::require_range("--w", w, 0.0, 1e3);
     const common::EhlTableSource src(path);
+    const common::ImpedanceField* z = src.impedance();
+    if (!ws.empty() && !z) throw common::Error("--w: the table " + path + " has no impedance section");
+    if (!ws.empty() && !z->covers(M, L, kappa))
+        throw common::Error(
+            "--w: the table's impedance section does not cover M = " + common::format_value(M) +
+            ", L = " + common::format_value(L) + ", kappa = " + common::format_value(kappa));
+    std::vector<common::ImpedanceSample> zs;
+    for (double w : ws)
+        zs.push_back(z->evaluate(M, L, kappa, w));
     const common::TableSample d = src.delta_inf().evaluate(M, L, kappa);
     const common::TableField* C = src.damping();
     const bool has_C = C != nullptr && C->covers(M, L, kappa);
@@ -111,6 +139,12 @@ int run_lookup(const std::string& path, double M, double L, double kappa, bool j
                          {"flags", d.flags},
                          {"has_C", has_C}};
         if (has_C) j["C"] = c.value;
+        if (!ws.empty()) {
+            j["impedance"] = nlohmann::json::array();
+            for (std::size_t i = 0; i < ws.size(); ++i)
+                j["impedance"].push_back(
+                    {{"w", ws[i]}, {"k_ratio", zs[i].k_ratio}, {"C", zs[i].C}, {"flags", zs[i].flags}});
+        }
         std::cout << j.dump() << "\n";
         return 0;
     }
@@ -120,6 +154,9 @@ int run_lookup(const std::string& path, double M, double L, double kappa, bool j
         std::printf("  C = %.6g (table damping at Omega = %g)\n", c.value, src.table().damping->omega);
     else
         std::printf("  C: no valid table value here (the bearing simulator then uses eq 11)\n");
+    for (std::size_t i = 0; i < ws.size(); ++i)
+        std::printf("  w = %g: k(w)/k(0) = %.6g, C(w) = %.6g%s%s\n", ws[i], zs[i].k_ratio, zs[i].C,
+                    zs[i].flags ? ", " : "", common::describe_contact_flags(zs[i].flags).c_str());
     return 0;
 }
 
@@ -147,6 +184,19 @@ int run_info(const std::string& path, bool json) {
                 if (st == static_cast<std::int32_t>(t::CaseStatus::flagged)) ++fl;
             }
             j["damping"] = {{"omega", tab.damping->omega}, {"converged", ok}, {"flagged", fl}};
+        }
+        j["has_impedance"] = tab.impedance.has_value();
+        if (tab.impedance) {
+            std::size_t ok = 0, computed = 0;
+            for (auto st : tab.impedance->status) {
+                if (st == static_cast<std::int32_t>(t::CaseStatus::converged)) ++ok;
+                if (st != static_cast<std::int32_t>(t::CaseStatus::not_computed)) ++computed;
+            }
+            j["impedance"] = {{"w", tab.impedance->w},
+                              {"amplitude", tab.impedance->amplitude},
+                              {"grid", tab.impedance->grid},
+                              {"computed", computed},
+                              {"converged", ok}};
         }
         std::vector<nlohmann::json> fails;
         for (std::size_t ik = 0; ik < nk; ++ik)
@@ -237,6 +287,44 @@ int run_info(const std::string& path, bool json) {
                         refined);
         }
     }
+    std::printf("  impedance section: %s\n", tab.impedance ? "yes" : "no");
+    if (tab.impedance) {
+        const common::TableImpedance& z = *tab.impedance;
+        std::printf("  impedance k(w), C(w) at w = %s (0: steady limit), A = %g, %lld^2\n", axis(z.w).c_str(),
+                    z.amplitude, static_cast<long long>(z.grid));
+        common::Table zc({"kappa", "(L, M) cases", "converged", "failed", "k(w_max)/k(0) range"});
+        const std::size_t nw = z.w.size();
+        for (std::size_t ik = 0; ik < nk; ++ik) {
+            std::size_t cases = 0, ok = 0, bad = 0;
+            double lo = 1e300, hi = -1e300;
+            for (std::size_t iL = 0; iL < nL; ++iL)
+                for (std::size_t iM = 0; iM < nM; ++iM) {
+                    const std::size_t i = tab.index(ik, iL, iM);
+                    bool any = false;
+                    for (std::size_t iw = 0; iw < nw; ++iw) {
+                        const auto st = static_cast<t::CaseStatus>(z.status[z.index(i, iw)]);
+                        if (st == t::CaseStatus::not_computed) continue;
+                        any = true;
+                        (st == t::CaseStatus::converged ? ok : bad)++;
+                    }
+                    if (any) ++cases;
+                    const auto s0 = z.status[z.index(i, 0)], s1 = z.status[z.index(i, nw - 1)];
+                    if (s0 == 0 && s1 == 0) {
+                        const double r = z.k[z.index(i, nw - 1)] / z.k[z.index(i, 0)];
+                        lo = std::min(lo, r);
+                        hi = std::max(hi, r);
+                    }
+                }
+            if (cases == 0) continue;
+            zc.row()
+                .add(tab.kappa()[ik])
+                .add(static_cast<double>(cases))
+                .add(static_cast<double>(ok))
+                .add(static_cast<double>(bad))
+                .add(lo <= hi ? common::format_value(lo) + " - " + common::format_value(hi) : "-");
+        }
+        std::cout << zc.pretty();
+    }
     if (!tab.meta.failures.empty()) std::printf("  failures:\n%s", tab.meta.failures.c_str());
     return 0;
 }
@@ -311,7 +399,7 @@ int TableCommands::run(int argc, char** argv) {
     if (*s.info_cmd) return run_info(s.info_path, s.info_json);
     if (*s.fit_cmd) return run_fit(s.fit_path, s.fit_M_min, s.fit_M_max);
     if (*s.lookup_cmd)
-        return run_lookup(s.lookup_path, s.lookup_M, s.lookup_L, s.lookup_kappa, s.lookup_json);
+        return run_lookup(s.lookup_path, s.lookup_M, s.lookup_L, s.lookup_kappa, s.lookup_w, s.lookup_json);
     return -1;
 }
 

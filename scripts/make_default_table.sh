@@ -1,35 +1,43 @@
 #!/usr/bin/env bash
 # Regenerates the shipped default EHL table configs/tables/ehl_default.h5 from configs/sweep_default.toml
-# with the sweep itself (stiffness cases and the damping section of the kappa values in [damping]).
-# usage: scripts/make_default_table.sh [ranks] [--resume | --damping-only | --add-damping | --stiffness-only |
-#                                              --retry-failed]
+# with the sweep itself (stiffness cases, the damping section of the kappa values in [damping] and the
+# impedance section of [impedance]).
+# usage: scripts/make_default_table.sh [ranks] [--resume | --damping-only | --add-damping | --add-impedance |
+#                                              --stiffness-only | --retry-failed]
 #   ranks          MPI ranks (default: number of cores)
 #   --resume       continue an interrupted run from its journal
 #   --damping-only keep the stiffness cases of the existing table and compute only the damping jobs
 #                  (ehl_tables sweep --stiffness-from; the [solver]/[axes] settings must be unchanged)
 #   --add-damping  keep the stiffness cases and the damping jobs the existing table holds, compute only the
 #                  damping jobs the config adds (more kappa, L or M; --damping-from; same damping run settings)
-#   --stiffness-only recompute the stiffness cases (e.g. after a solver change), keep the damping jobs the
-#                  existing table holds (--damping-from; the damping runs do not use the stiffness cases)
+#   --add-impedance keep the stiffness cases, damping jobs and impedance jobs of the existing table, compute
+#                  only the impedance jobs the config adds (--impedance-from; same forced-run settings)
+#   --stiffness-only recompute the stiffness cases (e.g. after a solver change), keep the damping and
+#                  impedance jobs the existing table holds (--damping-from, --impedance-from; those runs do not
+#                  use the stiffness cases)
+# Every mode but the first run keeps the impedance jobs the table holds (--impedance-from).
 #   --retry-failed keep every converged stiffness case and valid or flagged damping job of the existing table
 #                  and recompute only the failed ones (after a solver improvement; --retry-failed all)
 # Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs, 15 with the 257^2
 # refined error estimate) 3336 s, 2 ranks; --add-damping of kappa = 0.22 and then 0.15 (78 jobs each, the
 # jobs already in the table reused) 2731 s and 3379 s; (2026-12-14) L = 15, 20 for those three (78 jobs)
 # 1530 s, kappa = 0.11, 0.075 at L 5-20 (damping.L_min, 130 jobs) 1929 s, kappa = 0.4, 0.05 at L 5-20 (130
-# jobs) 2194 s. A full regeneration with the current config (572 damping jobs) takes about 4290 s + 4.2 h.
+# jobs) 2194 s. (2026-12-17) the impedance section (96 cases x 6 w, 65^2) with --add-impedance: see README.
+# A full regeneration with the current config (572 damping jobs) takes about 4290 s + 4.2 h + the impedance.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ranks="$(nproc)"
 if [ $# -gt 0 ] && [[ "$1" =~ ^[0-9]+$ ]]; then ranks="$1"; shift; fi
+table=configs/tables/ehl_default.h5
 extra=()
 for a in "$@"; do
     case "$a" in
         --resume) extra+=(--resume) ;;
-        --damping-only) extra+=(--stiffness-from configs/tables/ehl_default.h5) ;;
-        --add-damping) extra+=(--stiffness-from configs/tables/ehl_default.h5 --damping-from configs/tables/ehl_default.h5) ;;
-        --stiffness-only) extra+=(--damping-from configs/tables/ehl_default.h5) ;;
-        --retry-failed) extra+=(--stiffness-from configs/tables/ehl_default.h5 --damping-from configs/tables/ehl_default.h5 --retry-failed all) ;;
+        --damping-only) extra+=(--stiffness-from "$table" --impedance-from "$table") ;;
+        --add-damping) extra+=(--stiffness-from "$table" --damping-from "$table" --impedance-from "$table") ;;
+        --add-impedance) extra+=(--stiffness-from "$table" --damping-from "$table" --impedance-from "$table") ;;
+        --stiffness-only) extra+=(--damping-from "$table" --impedance-from "$table") ;;
+        --retry-failed) extra+=(--stiffness-from "$table" --damping-from "$table" --impedance-from "$table" --retry-failed all) ;;
         *) echo "make_default_table: unknown argument '$a'" >&2; exit 2 ;;
     esac
 done

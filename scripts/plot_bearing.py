@@ -1,10 +1,14 @@
 #!/usr/bin/python3
 """Plots of a bearing_sim speed sweep (sweep.h5): the paper's Figures 10-12.
 
-usage: scripts/plot_bearing.py RESULTS_DIR [--out DIR]
+usage: scripts/plot_bearing.py RESULTS_DIR [--out DIR] [--dynamic DYN_DIR]
 
 Writes fig10_frequency_ratio.png (eigenfrequencies lubricated over dry vs shaft speed),
 fig11_contact_angle.png and fig12_contact_force.png (with and without centrifugal force).
+With --dynamic, Figure 10 also shows (dashed) the ratios of a second sweep run with
+contact.stiffness = dynamic (each mode at its own frequency with the contacts' k(w)); speeds where a
+contact had no impedance data (static stiffness kept) are left out of those curves, points where a contact's
+w lay above the table's last node are drawn open.
 """
 import argparse
 import os
@@ -22,6 +26,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("results", help="directory with sweep.h5 (bearing_sim sweep/run output)")
     ap.add_argument("--out", help="directory for the PNGs (default: RESULTS)")
+    ap.add_argument("--dynamic", help="directory with the sweep.h5 of a contact.stiffness = dynamic run")
     a = ap.parse_args()
     path = os.path.join(a.results, "sweep.h5")
     if not os.path.exists(path):
@@ -39,6 +44,19 @@ def main():
         model = f.attrs["contact_model"]
         model = model.decode() if isinstance(model, bytes) else model
 
+    dyn = None
+    if a.dynamic:
+        dpath = os.path.join(a.dynamic, "sweep.h5")
+        if not os.path.exists(dpath):
+            sys.exit(f"plot_bearing: {dpath} not found")
+        with h5py.File(dpath, "r") as f:
+            if "/modes/dynamic_flags" not in f:
+                sys.exit(f"plot_bearing: {dpath} is not a contact.stiffness = dynamic sweep")
+            dk = f["/modes/f_lubricated_hz"].attrs["keys"]
+            dk = dk.decode() if isinstance(dk, bytes) else dk
+            dyn = {"speed": f["/speed_rpm"][()], "keys": dk.split(","), "flub": f["/modes/f_lubricated_hz"][()],
+                   "fdry": f["/modes/f_dry_hz"][()], "flags": f["/modes/dynamic_flags"][()]}
+
     # Figure 10: one curve per distinct mode (degenerate pairs share a curve).
     fig, ax = plt.subplots(figsize=(7, 4.5))
     seen = set()
@@ -52,7 +70,20 @@ def main():
             continue
         seen.add(tag)
         ok = (fdry[:, j] > 0) & (flub[:, j] > 0)
-        ax.plot(speed[ok], flub[ok, j] / fdry[ok, j], marker="o", ms=3, label=f"{label} ({f0/1e3:.2f} kHz)")
+        line, = ax.plot(speed[ok], flub[ok, j] / fdry[ok, j], marker="o", ms=3,
+                        label=f"{label} ({f0/1e3:.2f} kHz)")
+        if dyn is not None and k in dyn["keys"]:
+            jd = dyn["keys"].index(k)
+            fl = dyn["flags"][:, jd]
+            okd = (dyn["fdry"][:, jd] > 0) & (dyn["flub"][:, jd] > 0) & ((fl & 512) == 0) & (dyn["speed"] > 0)
+            y = np.where(okd, dyn["flub"][:, jd] / np.where(dyn["fdry"][:, jd] > 0, dyn["fdry"][:, jd], 1.0), np.nan)
+            ax.plot(dyn["speed"], y, ls="--", marker="s", ms=2.5, color=line.get_color())
+            clamped = okd & ((fl & 256) != 0)
+            ax.plot(dyn["speed"][clamped], y[clamped], ls="none", marker="s", ms=5, mfc="white",
+                    color=line.get_color())
+    if dyn is not None:
+        ax.plot([], [], "k--", marker="s", ms=2.5, label="dashed: dynamic contact stiffness k(w)")
+        ax.plot([], [], "ks", ms=5, mfc="white", label="open: w above the table, k(w = 3) used")
     ax.axhline(1.0, color="k", lw=0.5)
     ax.set_xlabel("shaft speed [rpm]")
     ax.set_ylabel("eigenfrequency lubricated / dry [-]")

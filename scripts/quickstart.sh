@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Newcomer's first command: install dependencies, build, and run the main job on the reference
 # 6202 bearing (configs/6202.toml): static equilibrium, eigenfrequencies (Table 1), the speed sweep
-# (Figures 10-12, with plots) and the rigid-ring contact report. Results go to results/6202/.
+# (Figures 10-12, with plots; Figure 10 also with the contacts' dynamic stiffness) and the rigid-ring
+# contact report. Results go to results/6202/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
@@ -10,10 +11,15 @@ out=results/6202
 sim=./build/release/bearing_sim/bearing_sim
 $sim run configs/6202.toml --out "$out"
 echo
+# the same speed sweep with each mode at its own frequency and the contacts' dynamic stiffness k(w)
+$sim sweep configs/6202.toml --set contact.stiffness=dynamic --out "$out/dynamic" > "$out/dynamic.log" 2>&1 || {
+    cat "$out/dynamic.log"; exit 1; }
+echo
 mkdir -p "$out/contact"
 $sim contact configs/6202.toml --out "$out/contact" > "$out/contact/contact_report.txt" 2>&1 || {
     cat "$out/contact/contact_report.txt"; exit 1; }
-/usr/bin/python3 scripts/plot_bearing.py "$out"
+/usr/bin/python3 scripts/plot_bearing.py "$out" --dynamic "$out/dynamic"
 echo
 echo "quickstart: results are in $(pwd)/$out"
-echo "  static.csv/.h5, modes.csv/.h5, sweep.csv/.h5, fig10-12 PNGs, contact/ (rigid-ring contact report)"
+echo "  static.csv/.h5, modes.csv/.h5, sweep.csv/.h5, fig10-12 PNGs, contact/ (rigid-ring contact report),"
+echo "  dynamic/ (the sweep with the contacts' dynamic stiffness, dashed in fig10)"

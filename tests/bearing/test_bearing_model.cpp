@@ -6,6 +6,7 @@
 #include "bearing_sim/statics.hpp"
 #include "common/ehl_fits.hpp"
 #include "common/ehl_table.hpp"
+#include "common/error.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -185,6 +186,32 @@ TEST(BearingModel, Figure10To12TrendsAt6000rpm) {
     EXPECT_EQ(checked, 3);
 }
 
+TEST(BearingModel, Figure10TrendsWithDynamicContactStiffness) {
+    // With each mode at its own frequency and the contacts' dynamic stiffness k(w) from the shipped table's
+    // impedance section, every Figure 10 ratio at 6000 rpm is above 1 except the axial mode's, as in the
+    // paper (with the static spring the radial and in-plane modes end below 1: the test above).
+    const BearingConfig c = reference(
+        {"sweep.speed_min=0", "sweep.speed_max=6000", "sweep.points=2", "contact.stiffness=dynamic"});
+    const auto ring = build_outer_ring(c);
+    const SweepResult sw = run_speed_sweep(c, ring);
+    ASSERT_EQ(sw.points.size(), 2u);
+    const SweepPoint& p = sw.points[1];
+    int axial = 0, others = 0;
+    for (std::size_t k = 0; k < sw.keys.size(); ++k) {
+        EXPECT_EQ(p.dynamic_flags[k] & common::contact_flag_impedance_static, 0u) << sw.keys[k];
+        const double ratio = p.f_lubricated[k] / p.f_dry[k];
+        if (sw.keys[k].rfind("axial", 0) == 0) {
+            EXPECT_LT(ratio, 0.97) << sw.keys[k];
+            ++axial;
+        } else if (p.f_dry[k] < 14000.0) { // the paper's modes (Table 1, up to 12.7 kHz)
+            EXPECT_GT(ratio, 1.0) << sw.keys[k] << " " << ratio;
+            ++others;
+        }
+    }
+    EXPECT_EQ(axial, 1);
+    EXPECT_GE(others, 7); // tilting, radial, out-of-plane and in-plane pairs
+}
+
 TEST(BearingModel, TableContactLawMatchesFitLawWithAFitTable) {
     // A table filled from the paper's fits on the default axes must reproduce the ehl-fit bearing
     // (differences: interpolation in M, L, ln kappa; the fits' kink at kappa = 0.22 is smoothed).
@@ -257,4 +284,84 @@ TEST(BearingModel, LoadContinuationStopsAtAFailedStep) {
     EXPECT_NE(s.message.find("load continuation failed at step 1 of 8 (load fraction 0.125"),
               std::string::npos)
         << s.message;
+}
+
+namespace {
+/// The shipped table with a synthetic impedance section on every converged case: k(w)/k(0) = 1 + slope w
+/// at w = 0, 1, 2, 4, C = 0.1.
+std::filesystem::path synthetic_impedance_table(double slope, const std::string& name) {
+    common::EhlTable t =
+        common::EhlTable::read(std::string(EHLB_SOURCE_DIR) + "/configs/tables/ehl_default.h5");
+    common::TableImpedance z;
+    z.amplitude = 0.02;
+    z.grid = 65;
+    z.w = {0.0, 1.0, 2.0, 4.0};
+    z.k.assign(t.size() * z.w.size(), 0.0);
+    z.C.assign(t.size() * z.w.size(), 0.1);
+    z.status.assign(t.size() * z.w.size(), -1);
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (t.status[i] == 0)
+            for (std::size_t j = 0; j < z.w.size(); ++j) {
+                z.k[z.index(i, j)] = 1.4 * (1.0 + slope * z.w[j]);
+                z.status[z.index(i, j)] = 0;
+            }
+    t.impedance = std::move(z);
+    const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
+    t.write(p);
+    return p;
+}
+} // namespace
+
+TEST(BearingModel, DynamicContactStiffnessModesAreEigenpairsAtTheirOwnFrequency) {
+    // Each mode solved with the contacts' k(w) at its own frequency: with k(w) = k(0) the static modes
+    // come back; with a rising k(w) every ring mode rises and (f, shape) is an eigenpair of the stiffness
+    // assembled at f (Rayleigh quotient of the returned shape), found by a few fixed-point iterations.
+    for (const double slope : {0.0, 0.05}) {
+        const auto p = synthetic_impedance_table(slope, "ehlb_impedance_" + std::to_string(slope) + ".h5");
+        const BearingConfig c = reference(
+            {"operating.shaft_speed=6000", "contact.table=" + p.string(), "contact.stiffness=dynamic"});
+        const auto ring = build_outer_ring(c);
+        BearingModel model(c, ring);
+        model.set_speed(6000.0);
+        const StaticResult s = run_static(model);
+        ASSERT_TRUE(s.converged) << s.message;
+        const double fmax = 15000.0;
+        const auto stat = solve_modes(model, s.x, fmax);
+        const auto dyn = solve_modes(model, s.x, fmax, 1000, true);
+        ASSERT_EQ(stat.size(), dyn.size());
+        const int n = model.size();
+        for (std::size_t i = 0; i < dyn.size(); ++i) {
+            const BearingMode& m = dyn[i];
+            ASSERT_GT(m.dynamic_iterations, 0) << i;
+            EXPECT_LE(m.dynamic_iterations, 8) << i;
+            EXPECT_EQ(m.dynamic_flags & common::contact_flag_impedance_static, 0u) << i;
+            if (slope == 0.0) {
+                EXPECT_NEAR(m.f_hz, stat[i].f_hz, 1e-9 * stat[i].f_hz) << i;
+                continue;
+            }
+            Eigen::MatrixXd K(n, n);
+            EvalRequest req{nullptr, &K, nullptr, nullptr};
+            req.dynamic_frequency_hz = m.f_hz;
+            model.evaluate(s.x, Eigen::VectorXd::Zero(n), req);
+            const double lam = m.shape.dot(K * m.shape) / m.shape.dot(model.mass() * m.shape);
+            EXPECT_NEAR(std::sqrt(lam) / (2 * std::numbers::pi), m.f_hz, 1e-7 * m.f_hz) << i;
+            EXPECT_GT(m.f_hz, m.static_f_hz) << m.label;       // a stiffer contact raises every mode
+            EXPECT_LT(m.f_hz, m.static_f_hz * 1.2) << m.label; // k ratio <= 1.2 up to w = 4
+        }
+    }
+    // a table without an impedance section: the error names the key and the table
+    common::EhlTable t =
+        common::EhlTable::read(std::string(EHLB_SOURCE_DIR) + "/configs/tables/ehl_default.h5");
+    t.impedance.reset();
+    const auto plain = std::filesystem::temp_directory_path() / "ehlb_no_impedance.h5";
+    t.write(plain);
+    const BearingConfig c = reference({"contact.table=" + plain.string(), "contact.stiffness=dynamic"});
+    try {
+        BearingModel model(c, build_outer_ring(c));
+        ADD_FAILURE() << "no error for a table without /impedance";
+    } catch (const common::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("contact.stiffness = dynamic: the table"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("no impedance section"), std::string::npos) << e.what();
+    }
 }

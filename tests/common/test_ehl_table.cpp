@@ -8,6 +8,7 @@
 #include "common/moes.hpp"
 #include "common/output.hpp"
 #include "common/table_contact_law.hpp"
+#include "common/table_impedance.hpp"
 #include "common/table_interpolator.hpp"
 #include "common/table_seal.hpp"
 
@@ -477,4 +478,110 @@ TEST(TableContactLaw, DampingFromTheTableElseEq11AndSaysWhich) {
     EXPECT_NEAR(r11.damping,
                 damping_dimensional(gc, r11.force, 5.0, damping_fit(r11.M, r11.L, MRange::power_law).value),
                 1e-9 * r11.damping);
+}
+
+namespace {
+/// Impedance section on kappa = 0.0824, 0.136, 0.224 (fit_table's axis), L >= 5, M 20-600: per w node
+/// k/k0 = (1 + 0.05 w) (M/100)^(0.02 w) kappa^(0.01 w) and C = 0.1 M^-0.5 kappa^-0.3/(1 + w), forms that the
+/// interpolation in (ln M, L, ln kappa) reproduces exactly at each node.
+double ratio_form(double M, double kappa, double w) {
+    return (1.0 + 0.05 * w) * std::pow(M / 100.0, 0.02 * w) * std::pow(kappa, 0.01 * w);
+}
+double C_form(double M, double kappa, double w) {
+    return 0.1 / std::sqrt(M) * std::pow(kappa, -0.3) / (1.0 + w);
+}
+
+EhlTable impedance_table() {
+    EhlTable t = fit_table();
+    TableImpedance z;
+    z.amplitude = 0.02;
+    z.grid = 65;
+    z.w = {0.0, 0.5, 1.0, 3.0};
+    z.k.assign(t.size() * z.w.size(), 0.0);
+    z.C.assign(t.size() * z.w.size(), 0.0);
+    z.status.assign(t.size() * z.w.size(), -1);
+    for (std::size_t ik = 1; ik <= 3; ++ik)
+        for (std::size_t iL = 0; iL < t.L().size(); ++iL)
+            for (std::size_t iM = 0; iM < t.M().size(); ++iM) {
+                const double M = t.M()[iM], L = t.L()[iL], k = t.kappa()[ik];
+                if (L < 5.0 || M < 20.0 || M > 600.0) continue;
+                const std::size_t i = t.index(ik, iL, iM);
+                const double k0 = 1.3 + 0.01 * std::log(M) + 0.002 * L; // only the ratio is used
+                for (std::size_t j = 0; j < z.w.size(); ++j) {
+                    z.k[z.index(i, j)] = k0 * ratio_form(M, k, z.w[j]);
+                    z.C[z.index(i, j)] = C_form(M, k, z.w[j]);
+                    z.status[z.index(i, j)] = 0;
+                }
+            }
+    t.impedance = std::move(z);
+    return t;
+}
+} // namespace
+
+TEST(TableImpedance, InterpolatesNodesExactlyAndLinearlyInW) {
+    const EhlTable t = impedance_table();
+    const ImpedanceField f(t);
+    for (double M : {30.0, 77.0, 310.0}) // inside the valid M range 26.3-549: no tail
+        for (double L : {5.0, 8.3, 12.0, 19.0})
+            for (double k : {0.09, 0.136, 0.2}) {
+                ASSERT_TRUE(f.covers(M, L, k)) << M << " " << L << " " << k;
+                EXPECT_EQ(f.evaluate(M, L, k, 0.0).k_ratio, 1.0);
+                for (double w : {0.5, 1.0, 3.0}) {
+                    const ImpedanceSample s = f.evaluate(M, L, k, w);
+                    EXPECT_NEAR(s.k_ratio, ratio_form(M, k, w), 1e-12)
+                        << M << " " << L << " " << k << " " << w;
+                    EXPECT_NEAR(s.C, C_form(M, k, w), 1e-12 * s.C);
+                    EXPECT_EQ(s.flags, 0u);
+                }
+                // between the nodes: linear in w
+                const double w = 1.8, a = (3.0 - w) / 2.0;
+                const ImpedanceSample s = f.evaluate(M, L, k, w);
+                EXPECT_NEAR(s.k_ratio, a * ratio_form(M, k, 1.0) + (1 - a) * ratio_form(M, k, 3.0), 1e-12);
+                EXPECT_NEAR(s.C, a * C_form(M, k, 1.0) + (1 - a) * C_form(M, k, 3.0), 1e-12);
+                const ImpedanceSample hi = f.evaluate(M, L, k, 7.0); // above the last node: clamped
+                EXPECT_NEAR(hi.k_ratio, ratio_form(M, k, 3.0), 1e-12);
+                EXPECT_TRUE(hi.flags & contact_flag_impedance_w_clamped);
+            }
+    EXPECT_FALSE(f.covers(77.0, 3.0, 0.136)); // the L = 2.5 line has no impedance
+    EXPECT_FALSE(f.covers(77.0, 8.0, 0.5));   // nor kappa 0.368 / 0.607
+    EXPECT_THROW(f.evaluate(77.0, 8.0, 0.5, 1.0), Error);
+    EXPECT_THROW(f.evaluate(77.0, 8.0, 0.136, -1.0), Error);
+    EXPECT_THROW(ImpedanceField{fit_table()}, Error); // no section
+}
+
+TEST(TableImpedance, RoundTripAndContactLawResponse) {
+    const fs::path p = temp("impedance.h5");
+    const EhlTable t = impedance_table();
+    t.write(p);
+    const EhlTable back = EhlTable::read(p);
+    ASSERT_TRUE(back.impedance);
+    EXPECT_EQ(back.impedance->w, t.impedance->w);
+    EXPECT_EQ(back.impedance->k, t.impedance->k);
+    EXPECT_EQ(back.impedance->C, t.impedance->C);
+    EXPECT_EQ(back.impedance->status, t.impedance->status);
+    EXPECT_EQ(back.impedance->grid, 65);
+    EXPECT_EQ(back.impedance->amplitude, 0.02);
+    {
+        const h5::File f = h5::File::open(p);
+        EXPECT_EQ(f.attribute_string(table::impedance_k, table::attr_meaning).find("dynamic stiffness"), 0u);
+    }
+    // the table law answers from the section at its own kappa; the fits and dry Hertz have no response
+    const HertzGeometry g = hertz_geometry(4.0e-3, 60.0e-3, 2.27e11);
+    ASSERT_GT(g.kappa, 0.0824);
+    ASSERT_LT(g.kappa, 0.224);
+    const Lubricant lub{0.1, 1e-8};
+    const auto src = std::make_shared<const EhlTableSource>(back);
+    const TableContactLaw law(g, lub, src, TableContactLaw::Damping::none);
+    DynamicResponse d;
+    ASSERT_TRUE(law.dynamic_response(90.0, 12.0, 0.7, d));
+    const ImpedanceSample s = src->impedance()->evaluate(90.0, 12.0, g.kappa, 0.7);
+    EXPECT_EQ(d.k_ratio, s.k_ratio);
+    EXPECT_EQ(d.C, s.C);
+    EXPECT_GT(d.k_ratio, 1.0);
+    EXPECT_FALSE(law.dynamic_response(90.0, 3.0, 0.7, d)); // not covered
+    const TableContactLaw plain(g, lub, std::make_shared<const EhlTableSource>(fit_table()),
+                                TableContactLaw::Damping::none);
+    EXPECT_FALSE(plain.dynamic_response(90.0, 12.0, 0.7, d));
+    EXPECT_FALSE(EhlFitLaw(g, lub).dynamic_response(90.0, 12.0, 0.7, d));
+    EXPECT_FALSE(DryHertzLaw(g).dynamic_response(90.0, 12.0, 0.7, d));
 }

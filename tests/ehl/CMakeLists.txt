@@ -33,6 +33,10 @@ ehlb_add_test(test_sweep_damping
   SOURCES test_sweep_damping.cpp
   LIBS ehl
   LABELS unit)
+ehlb_add_test(test_sweep_impedance
+  SOURCES test_sweep_impedance.cpp
+  LIBS ehl
+  LABELS unit)
 ehlb_add_script_test(Sweep.DampingKillAndResume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_damping_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/sweep_damping
   LABELS mpi
