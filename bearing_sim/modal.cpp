@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <algorithm>
 #include <numbers>
 
 namespace bearing {
@@ -79,32 +80,60 @@ std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::Vec
     }
     if (!dynamic_stiffness) return modes;
     const Eigen::MatrixXd& M = model.mass();
-    for (BearingMode& m : modes) {
-        if (!(m.f_hz > 0.0)) continue; // a rigid-body mode stays static
-        const double f_static = m.f_hz;
-        Eigen::VectorXd shape = m.shape;
-        double f = f_static;
+    // Clusters: runs of modes whose neighbouring frequencies differ by less than dynamic_cluster_gap (exact
+    // degenerate pairs, the nearly equal ball modes). A small stiffness change mixes the modes of a cluster
+    // arbitrarily, so a cluster is solved as one: the stiffness at the cluster's mean frequency, and as its
+    // modes the eigenvectors that project most onto the cluster's previous span.
+    std::size_t first = 0;
+    while (first < modes.size() && !(modes[first].f_hz > 0.0))
+        ++first; // rigid-body modes stay static
+    while (first < modes.size()) {
+        std::size_t last = first + 1;
+        while (last < modes.size() && modes[last].f_hz < modes[last - 1].f_hz * (1.0 + dynamic_cluster_gap))
+            ++last;
+        const auto m = static_cast<Eigen::Index>(last - first);
+        Eigen::MatrixXd span(model.size(), m);
+        std::vector<double> f(m), f_static(m);
+        for (Eigen::Index k = 0; k < m; ++k) {
+            span.col(k) = modes[first + k].shape;
+            f[k] = f_static[k] = modes[first + k].f_hz;
+        }
         unsigned flags = 0;
+        double f_stiffness = 0.0;
         int it = 0;
         for (bool settled = false; !settled; ++it) {
             if (it == 30)
-                throw common::Error("dynamic contact stiffness: the mode at " +
-                                    common::format_value(f_static) +
-                                    " Hz (static) did not settle on its frequency in 30 iterations");
-            const auto ed = eigen_at(model, x, f, &flags);
-            const Eigen::VectorXd proj = ed.eigenvectors().transpose() * (M * shape);
-            Eigen::Index best = 0;
-            proj.cwiseAbs().maxCoeff(&best);
-            const double f_new = frequency_of(ed.eigenvalues()(best));
-            settled = std::fabs(f_new - f) <= 1e-8 * f;
-            f = f_new;
-            shape = ed.eigenvectors().col(best);
+                throw common::Error("dynamic contact stiffness: the mode(s) at " + common::format_value(f_static[0]) +
+                                    " Hz (static) did not settle on their frequency in 30 iterations");
+            f_stiffness = 0.0;
+            for (double v : f)
+                f_stiffness += v / static_cast<double>(m);
+            const auto ed = eigen_at(model, x, f_stiffness, &flags);
+            const Eigen::MatrixXd proj = ed.eigenvectors().transpose() * (M * span); // n x m
+            const Eigen::VectorXd score = proj.rowwise().squaredNorm();
+            std::vector<Eigen::Index> pick(score.size());
+            for (Eigen::Index i = 0; i < score.size(); ++i)
+                pick[i] = i;
+            std::partial_sort(pick.begin(), pick.begin() + m, pick.end(),
+                              [&](Eigen::Index a, Eigen::Index b) { return score(a) > score(b); });
+            std::sort(pick.begin(), pick.begin() + m); // ascending frequency
+            settled = true;
+            for (Eigen::Index k = 0; k < m; ++k) {
+                const double fn = frequency_of(ed.eigenvalues()(pick[k]));
+                settled = settled && std::fabs(fn - f[k]) <= 1e-8 * f[k];
+                f[k] = fn;
+                span.col(k) = ed.eigenvectors().col(pick[k]);
+            }
         }
-        BearingMode d = label_mode(model, shape, f);
-        d.dynamic_iterations = it;
-        d.static_f_hz = f_static;
-        d.dynamic_flags = flags;
-        m = std::move(d);
+        for (Eigen::Index k = 0; k < m; ++k) {
+            BearingMode d = label_mode(model, span.col(k), f[k]);
+            d.dynamic_iterations = it;
+            d.static_f_hz = f_static[k];
+            d.stiffness_f_hz = f_stiffness;
+            d.dynamic_flags = flags;
+            modes[first + k] = std::move(d);
+        }
+        first = last;
     }
     std::stable_sort(modes.begin(), modes.end(),
                      [](const BearingMode& a, const BearingMode& b) { return a.f_hz < b.f_hz; });

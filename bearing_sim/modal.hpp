@@ -22,15 +22,21 @@ struct BearingMode {
     // dynamic contact stiffness only
     int dynamic_iterations = 0; ///< fixed-point iterations on the mode's frequency (0: static stiffness)
     double static_f_hz = 0.0;   ///< frequency of the mode with the static contact stiffness [Hz]
+    double stiffness_f_hz = 0.0; ///< frequency at which its contact stiffness was taken: its own, or the mean
+                                 ///< of its cluster of nearly equal modes (dynamic_cluster_gap) [Hz]
     unsigned dynamic_flags = 0; ///< common::ContactFlag bits of the contacts' frequency responses
 };
 
+/// Relative frequency gap below which neighbouring modes form one cluster of the dynamic-stiffness solve [-].
+inline constexpr double dynamic_cluster_gap = 0.01;
+
 /// Modes below f_max_hz [Hz] (at most max_modes), ascending. x: the static equilibrium. With
-/// dynamic_stiffness, every mode is solved at its own frequency: starting from the static-stiffness mode, the
-/// stiffness is assembled with the contacts' dynamic stiffness at f (EvalRequest::dynamic_frequency_hz),
+/// dynamic_stiffness, every mode is solved at its own frequency: starting from the static-stiffness modes,
+/// the stiffness is assembled with the contacts' dynamic stiffness at f (EvalRequest::dynamic_frequency_hz),
 /// the generalized eigenproblem solved, the mode of largest mass-weighted MAC with the previous shape taken
 /// and f updated until it changes by less than 1e-8 relative (at most 30 iterations; throws common::Error
-/// if it does not settle).
+/// if it does not settle). Modes closer than dynamic_cluster_gap (degenerate pairs, nearly equal ball modes)
+/// are solved together at their mean frequency, taking the eigenvectors that project most onto their span.
 std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::VectorXd& x, double f_max_hz,
                                      int max_modes = 1000, bool dynamic_stiffness = false);
 

@@ -339,12 +339,22 @@ TEST(BearingModel, DynamicContactStiffnessModesAreEigenpairsAtTheirOwnFrequency)
                 EXPECT_NEAR(m.f_hz, stat[i].f_hz, 1e-9 * stat[i].f_hz) << i;
                 continue;
             }
+            // the stiffness is taken at the mode's own frequency, or at its cluster's mean (nearly equal modes)
+            EXPECT_NEAR(m.stiffness_f_hz, m.f_hz, dynamic_cluster_gap * m.f_hz) << i;
+            if (i + 1 < dyn.size() && std::fabs(dyn[i + 1].f_hz - m.f_hz) < 1e-9 * m.f_hz) {
+                EXPECT_EQ(dyn[i + 1].stiffness_f_hz, m.stiffness_f_hz) << i; // a degenerate pair together
+            }
             Eigen::MatrixXd K(n, n);
             EvalRequest req{nullptr, &K, nullptr, nullptr};
-            req.dynamic_frequency_hz = m.f_hz;
+            req.dynamic_frequency_hz = m.stiffness_f_hz;
             model.evaluate(s.x, Eigen::VectorXd::Zero(n), req);
             const double lam = m.shape.dot(K * m.shape) / m.shape.dot(model.mass() * m.shape);
             EXPECT_NEAR(std::sqrt(lam) / (2 * std::numbers::pi), m.f_hz, 1e-7 * m.f_hz) << i;
+            // distinct modes: no two shapes alike (the nearly equal ball modes mix under a stiffness change)
+            for (std::size_t j = 0; j < i; ++j) {
+                const double c = dyn[j].shape.dot(model.mass() * m.shape);
+                EXPECT_LT(c * c, 0.01) << i << " " << j;
+            }
             EXPECT_GT(m.f_hz, m.static_f_hz) << m.label;       // a stiffer contact raises every mode
             EXPECT_LT(m.f_hz, m.static_f_hz * 1.2) << m.label; // k ratio <= 1.2 up to w = 4
         }
