@@ -3,8 +3,8 @@
 #include "common/error.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace bearing {
@@ -46,17 +46,23 @@ BearingMode label_mode(const BearingModel& model, const Eigen::VectorXd& shape, 
 
 namespace {
 
-/// Generalized eigen-decomposition of the stiffness at x (dynamic contact stiffness at f_hz > 0).
-Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>
-eigen_at(const BearingModel& model, const Eigen::VectorXd& x, double f_hz, unsigned* flags) {
+/// Symmetric tangent stiffness at x (dynamic contact stiffness at f_hz > 0) [N/m].
+Eigen::MatrixXd stiffness_at(const BearingModel& model, const Eigen::VectorXd& x, double f_hz,
+                             unsigned* flags) {
     const int n = model.size();
     Eigen::MatrixXd K(n, n);
     EvalRequest req{nullptr, &K, nullptr, nullptr};
     req.dynamic_frequency_hz = f_hz;
     req.dynamic_flags = flags;
     model.evaluate(x, Eigen::VectorXd::Zero(n), req);
-    const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Ks, model.mass());
+    return 0.5 * (K + K.transpose());
+}
+
+/// Generalized eigen-decomposition of the stiffness at x (dynamic contact stiffness at f_hz > 0).
+Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>
+eigen_at(const BearingModel& model, const Eigen::VectorXd& x, double f_hz, unsigned* flags) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(stiffness_at(model, x, f_hz, flags),
+                                                                 model.mass());
     if (es.info() != Eigen::Success)
         throw common::Error("bearing eigen-analysis failed (mass matrix not positive definite?)");
     return es;
@@ -103,27 +109,54 @@ std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::Vec
         int it = 0;
         for (bool settled = false; !settled; ++it) {
             if (it == 30)
-                throw common::Error("dynamic contact stiffness: the mode(s) at " + common::format_value(f_static[0]) +
+                throw common::Error("dynamic contact stiffness: the mode(s) at " +
+                                    common::format_value(f_static[0]) +
                                     " Hz (static) did not settle on their frequency in 30 iterations");
             f_stiffness = 0.0;
             for (double v : f)
                 f_stiffness += v / static_cast<double>(m);
-            const auto ed = eigen_at(model, x, f_stiffness, &flags);
-            const Eigen::MatrixXd proj = ed.eigenvectors().transpose() * (M * span); // n x m
-            const Eigen::VectorXd score = proj.rowwise().squaredNorm();
-            std::vector<Eigen::Index> pick(score.size());
-            for (Eigen::Index i = 0; i < score.size(); ++i)
-                pick[i] = i;
-            std::partial_sort(pick.begin(), pick.begin() + m, pick.end(),
-                              [&](Eigen::Index a, Eigen::Index b) { return score(a) > score(b); });
-            std::sort(pick.begin(), pick.begin() + m); // ascending frequency
+            // One step of shifted subspace inverse iteration with Rayleigh-Ritz on the cluster's span: the
+            // shift is the span's mean Rayleigh quotient with the new stiffness (error second order in the
+            // stiffness change), so each step costs one LU instead of a full eigen-decomposition.
+            const Eigen::MatrixXd K = stiffness_at(model, x, f_stiffness, &flags);
+            const double sigma = (span.transpose() * K * span).diagonal().mean();
+            const Eigen::MatrixXd Y = (K - sigma * M).partialPivLu().solve(M * span);
+            Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(Y.transpose() * K * Y,
+                                                                           Y.transpose() * M * Y);
+            bool ok = ritz.info() == Eigen::Success && Y.allFinite();
+            Eigen::MatrixXd next;
+            Eigen::VectorXd lambda;
+            if (ok) {
+                next = Y * ritz.eigenvectors(); // M-orthonormal, ascending
+                lambda = ritz.eigenvalues();
+                // the step must stay in the cluster: each new vector mostly in the previous span
+                const Eigen::VectorXd kept = (next.transpose() * M * span).rowwise().squaredNorm();
+                ok = kept.minCoeff() > 0.5;
+            }
+            if (!ok) { // fall back to the full eigen-decomposition and the best-projecting eigenvectors
+                const auto ed = eigen_at(model, x, f_stiffness, &flags);
+                const Eigen::MatrixXd proj = ed.eigenvectors().transpose() * (M * span); // n x m
+                const Eigen::VectorXd score = proj.rowwise().squaredNorm();
+                std::vector<Eigen::Index> pick(score.size());
+                for (Eigen::Index i = 0; i < score.size(); ++i)
+                    pick[i] = i;
+                std::partial_sort(pick.begin(), pick.begin() + m, pick.end(),
+                                  [&](Eigen::Index a, Eigen::Index b) { return score(a) > score(b); });
+                std::sort(pick.begin(), pick.begin() + m); // ascending frequency
+                next.resize(model.size(), m);
+                lambda.resize(m);
+                for (Eigen::Index k = 0; k < m; ++k) {
+                    next.col(k) = ed.eigenvectors().col(pick[k]);
+                    lambda(k) = ed.eigenvalues()(pick[k]);
+                }
+            }
             settled = true;
             for (Eigen::Index k = 0; k < m; ++k) {
-                const double fn = frequency_of(ed.eigenvalues()(pick[k]));
+                const double fn = frequency_of(lambda(k));
                 settled = settled && std::fabs(fn - f[k]) <= 1e-8 * f[k];
                 f[k] = fn;
-                span.col(k) = ed.eigenvectors().col(pick[k]);
             }
+            span = next;
         }
         for (Eigen::Index k = 0; k < m; ++k) {
             BearingMode d = label_mode(model, span.col(k), f[k]);

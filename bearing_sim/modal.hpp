@@ -20,11 +20,11 @@ struct BearingMode {
     double axial_fraction = 0.0; ///< share of the ring's kinetic energy in u_z [-]
     Eigen::VectorXd shape;       ///< mass-normalised mode shape (x^T M x = 1)
     // dynamic contact stiffness only
-    int dynamic_iterations = 0; ///< fixed-point iterations on the mode's frequency (0: static stiffness)
-    double static_f_hz = 0.0;   ///< frequency of the mode with the static contact stiffness [Hz]
+    int dynamic_iterations = 0;  ///< fixed-point iterations on the mode's frequency (0: static stiffness)
+    double static_f_hz = 0.0;    ///< frequency of the mode with the static contact stiffness [Hz]
     double stiffness_f_hz = 0.0; ///< frequency at which its contact stiffness was taken: its own, or the mean
                                  ///< of its cluster of nearly equal modes (dynamic_cluster_gap) [Hz]
-    unsigned dynamic_flags = 0; ///< common::ContactFlag bits of the contacts' frequency responses
+    unsigned dynamic_flags = 0;  ///< common::ContactFlag bits of the contacts' frequency responses
 };
 
 /// Relative frequency gap below which neighbouring modes form one cluster of the dynamic-stiffness solve [-].

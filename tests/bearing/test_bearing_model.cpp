@@ -339,7 +339,8 @@ TEST(BearingModel, DynamicContactStiffnessModesAreEigenpairsAtTheirOwnFrequency)
                 EXPECT_NEAR(m.f_hz, stat[i].f_hz, 1e-9 * stat[i].f_hz) << i;
                 continue;
             }
-            // the stiffness is taken at the mode's own frequency, or at its cluster's mean (nearly equal modes)
+            // the stiffness is taken at the mode's own frequency, or at its cluster's mean (nearly equal
+            // modes)
             EXPECT_NEAR(m.stiffness_f_hz, m.f_hz, dynamic_cluster_gap * m.f_hz) << i;
             if (i + 1 < dyn.size() && std::fabs(dyn[i + 1].f_hz - m.f_hz) < 1e-9 * m.f_hz) {
                 EXPECT_EQ(dyn[i + 1].stiffness_f_hz, m.stiffness_f_hz) << i; // a degenerate pair together
