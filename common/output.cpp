@@ -113,6 +113,17 @@ std::string number_text(double v, int digits) {
 
 } // namespace
 
+namespace {
+/// A text cell as a CSV field: quoted (RFC 4180, quotes doubled) when it holds a comma, quote or line break.
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+    std::string q = "\"";
+    for (char c : text)
+        q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+} // namespace
+
 std::string Table::csv(const std::string& comment) const {
     std::ostringstream os;
     if (!comment.empty()) {
@@ -129,7 +140,7 @@ std::string Table::csv(const std::string& comment) const {
             throw Error("table row has " + std::to_string(r.size()) + " cells, expected " +
                         std::to_string(columns_.size()));
         for (std::size_t i = 0; i < r.size(); ++i)
-            os << (i ? "," : "") << (r[i].is_number ? number_text(r[i].number, 10) : r[i].text);
+            os << (i ? "," : "") << (r[i].is_number ? number_text(r[i].number, 10) : csv_field(r[i].text));
         os << '\n';
     }
     return os.str();

@@ -8,6 +8,7 @@ the EHL table) and writes DIR/report.md and DIR/key_numbers.json (flat name -> v
 tests/regression/check_paper.py against tests/regression/paper_golden.json).
 """
 import argparse
+import csv
 import datetime
 import importlib.util
 import json
@@ -61,10 +62,16 @@ def first_by_label(modes, need_excited=False):
 
 
 def read_csv(path):
-    rows = [line for line in open(path) if not line.startswith("#")]
-    names = rows[0].strip().split(",")
-    data = np.array([[float(x) for x in r.strip().split(",")] for r in rows[1:] if r.strip()])
-    return {n: data[:, i] for i, n in enumerate(names)}
+    """Numeric columns of a CSV file written by the tools (text columns, e.g. notes, are left out)."""
+    rows = list(csv.reader(line for line in open(path) if not line.startswith("#")))
+    names, body = rows[0], [r for r in rows[1:] if r]
+    out = {}
+    for i, n in enumerate(names):
+        try:
+            out[n] = np.array([float(r[i]) for r in body])
+        except ValueError:
+            continue
+    return out
 
 
 def main():
@@ -208,7 +215,16 @@ def main():
     sw = read_csv(os.path.join(d, "bearing", "sweep", "sweep.csv"))
     sp = sw["speed_rpm"]
     md.append("## Figure 10: lubricated / dry eigenfrequency ratio\n")
-    md.append("| mode | paper at 6000 rpm (read from Figure 10) | ours at 6000 rpm | ours at 12000 rpm |\n|---|---|---|---|")
+    dpath = os.path.join(d, "bearing", "sweep_dynamic", "sweep.csv")
+    dw = read_csv(dpath) if os.path.exists(dpath) else None
+    if dw is not None:
+        md.append("Ours with the static contact spring (the paper's model) and with the contacts' dynamic stiffness "
+                  "k(w) at each mode's own frequency (`contact.stiffness = dynamic`, the table's impedance "
+                  "section; README, Figures 10-12).\n")
+        md.append("| mode | paper at 6000 rpm (read from Figure 10) | ours at 6000 rpm | ours at 12000 rpm "
+                  "| ours, dynamic k(w), 6000 rpm | ours, dynamic k(w), 12000 rpm |\n|---|---|---|---|---|---|")
+    else:
+        md.append("| mode | paper at 6000 rpm (read from Figure 10) | ours at 6000 rpm | ours at 12000 rpm |\n|---|---|---|---|")
     paper10 = {"tilting_1": "> 1", "axial_1": "< 1", "radial_1": "> 1", "flexural_in_plane_1": "~ 1",
                "flexural_out_of_plane_1": "~ 1"}
     for name, pv in paper10.items():
@@ -218,7 +234,12 @@ def main():
         r6 = float(np.interp(6000.0, sp, sw[col]))
         r12 = float(sw[col][-1])
         key[f"fig10.{name}.ratio_6000"] = r6
-        md.append(f"| {name.replace('_', ' ')} | {pv} | {r6:.4f} | {r12:.4f} |")
+        row = f"| {name.replace('_', ' ')} | {pv} | {r6:.4f} | {r12:.4f} |"
+        if dw is not None and col in dw:
+            d6 = float(np.interp(6000.0, dw["speed_rpm"], dw[col]))
+            key[f"fig10.{name}.ratio_dynamic_6000"] = d6
+            row += f" {d6:.4f} | {float(dw[col][-1]):.4f} |"
+        md.append(row)
     md.append("")
 
     # --- Captions

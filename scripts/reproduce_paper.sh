@@ -127,7 +127,14 @@ run "$sim" contact "$cfg" "${sets[@]}" --out "$out/bearing/contact" > "$out/bear
 run "$PY" "$here/plot_tables.py" --table "$table" --contact "$out/bearing/contact" --out "$out"
 step "Figures 10-12 (speed sweep, $speeds speeds)"
 run "$sim" sweep "$cfg" "${sets[@]}" --set "sweep.points=$speeds" --out "$out/bearing/sweep"
-run "$PY" "$here/plot_bearing.py" "$out/bearing/sweep" --out "$out"
+dyn=()
+if "$ehl" info "$table" --json | "$PY" -c 'import json, sys; sys.exit(0 if json.load(sys.stdin)["has_impedance"] else 1)'; then
+    step "Figure 10 with the dynamic contact stiffness (table impedance section)"
+    run "$sim" sweep "$cfg" "${sets[@]}" --set "sweep.points=$speeds" --set contact.stiffness=dynamic \
+        --out "$out/bearing/sweep_dynamic"
+    dyn=(--dynamic "$out/bearing/sweep_dynamic")
+fi
+run "$PY" "$here/plot_bearing.py" "$out/bearing/sweep" --out "$out" "${dyn[@]}"
 
 # 5. Table 2 and Figure 13: transient bearing, 100 N, c = 100 N s/m per contact
 step "Table 2, Figure 13 (Newmark, random force, mobility)"

@@ -9,5 +9,6 @@ ehlb_add_test(test_common
     test_config.cpp
     test_hdf5.cpp
     test_ehl_table.cpp
+    test_output.cpp
   LIBS common
   LABELS unit)
