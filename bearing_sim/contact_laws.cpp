@@ -37,7 +37,10 @@ std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg,
         auto source = table_source(cfg.contact.table_path);
         if (cfg.contact.dynamic_stiffness && !source->impedance())
             throw common::Error("contact.stiffness = dynamic: the table " + cfg.contact.table_path +
-                                " has no impedance section (/impedance; ehl_tables sweep with [impedance])");
+                                (source->impedance_error().empty()
+                                     ? std::string(" has no impedance section (/impedance; ehl_tables sweep with "
+                                                   "[impedance])")
+                                     : ": " + source->impedance_error()));
         return std::make_unique<common::TableContactLaw>(g, cfg.lubricant, std::move(source), d);
     }
     }

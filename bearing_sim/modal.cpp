@@ -170,6 +170,8 @@ std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::Vec
     }
     std::stable_sort(modes.begin(), modes.end(),
                      [](const BearingMode& a, const BearingMode& b) { return a.f_hz < b.f_hz; });
+    while (!modes.empty() && modes.back().f_hz > f_max_hz) // "below f_max" holds for the dynamic frequencies
+        modes.pop_back();
     return modes;
 }
 

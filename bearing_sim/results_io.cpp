@@ -330,7 +330,8 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
                 "/modes/dynamic_flags", "meaning",
                 "contact.stiffness = dynamic: ContactFlag bits of the contacts' frequency responses "
                 "per speed and mode (256: w above the table's last node, its value used; 512: a "
-                "contact without impedance data kept its static stiffness); 0 = dynamic throughout");
+                "contact outside the impedance section kept its static stiffness; 32: a failed case "
+                "bridged); 0 = dynamic throughout, within the tabulated range");
         }
         h.set_attribute("/modes", "note",
                         "columns follow the 'keys' attribute (names at the dry 0 rpm reference); each mode "

@@ -24,9 +24,13 @@ EhlTableSource::EhlTableSource(EhlTable table, TableRangePolicy policy) : table_
                               "damping C", damping_policy);
         has_damping_ = true;
     }
-    if (table_.impedance) {
-        impedance_ = ImpedanceField(table_, policy);
-        has_impedance_ = true;
+    if (table_.impedance) { // a broken impedance section leaves the static uses of the table intact
+        try {
+            impedance_ = ImpedanceField(table_, policy);
+            has_impedance_ = true;
+        } catch (const Error& e) {
+            impedance_error_ = e.what();
+        }
     }
 }
 
@@ -97,7 +101,7 @@ bool TableContactLaw::dynamic_response(double M, double L, double w, DynamicResp
     if (!z || !(M > 0.0) || !z->covers(M, L, g_.kappa)) return false;
     const ImpedanceSample s = z->evaluate(M, L, g_.kappa, w);
     out.k_ratio = s.k_ratio;
-    out.C = s.C;
+    out.C = s.C; // 0 where C(w) is not tabulated (the bearing model uses k only)
     out.flags = s.flags;
     return true;
 }

@@ -26,8 +26,10 @@ public:
     const TableField& delta_inf() const { return delta_inf_; }
     /// Damping field, if the table has one.
     const TableField* damping() const { return has_damping_ ? &damping_ : nullptr; }
-    /// Impedance field (dynamic stiffness and damping over w), if the table has one.
+    /// Impedance field (dynamic stiffness and damping over w), if the table has a usable one.
     const ImpedanceField* impedance() const { return has_impedance_ ? &impedance_ : nullptr; }
+    /// Why the table's impedance section is not usable ("" if it is or the table has none).
+    const std::string& impedance_error() const { return impedance_error_; }
     const std::string& path() const { return path_; }
 
 private:
@@ -36,6 +38,7 @@ private:
     bool has_damping_ = false;
     ImpedanceField impedance_;
     bool has_impedance_ = false;
+    std::string impedance_error_;
     std::string path_;
 };
 

@@ -21,10 +21,10 @@ ImpedanceField::ImpedanceField(const EhlTable& table, TableRangePolicy policy) {
     for (std::size_t i = 0; i < n; ++i) {
         bool all = true;
         for (std::size_t j = 0; j < w_.size(); ++j)
-            all = all && z.status[z.index(i, j)] == ok && z.C[z.index(i, j)] > 0.0;
+            all = all && z.status[z.index(i, j)] == ok && z.k[z.index(i, j)] > 0.0;
         if (all) ++usable;
     }
-    if (usable == 0) throw Error("EHL table impedance section: no case has a valid k and C at every w");
+    if (usable == 0) throw Error("EHL table impedance section: no case has a valid k at every w");
     for (std::size_t j = 0; j < w_.size(); ++j) {
         std::vector<double> ratio(n, 0.0), C(n, 0.0);
         std::vector<std::int32_t> s_ratio(n, bad), s_C(n, bad);
@@ -48,11 +48,12 @@ ImpedanceField::ImpedanceField(const EhlTable& table, TableRangePolicy policy) {
 }
 
 bool ImpedanceField::covers(double M, double L, double kappa) const {
-    for (const TableField& f : ratio_)
+    constexpr unsigned tail = contact_flag_M_below_fit | contact_flag_M_above_fit;
+    for (const TableField& f : ratio_) {
         if (!f.covers(M, L, kappa)) return false;
-    for (const TableField& f : C_)
-        if (!f.covers(M, L, kappa)) return false;
-    return !C_.empty();
+        if (f.evaluate(M, L, kappa).flags & tail) return false; // outside the computed M range
+    }
+    return !ratio_.empty() || !C_.empty();
 }
 
 ImpedanceSample ImpedanceField::evaluate(double M, double L, double kappa, double w) const {
@@ -67,15 +68,22 @@ ImpedanceSample ImpedanceField::evaluate(double M, double L, double kappa, doubl
         out.flags |= s.flags;
         return s.value;
     };
+    bool has_C = true;
     auto C_at = [&](std::size_t j) {
+        if (!has_C || !C_[j].covers(M, L, kappa)) {
+            has_C = false;
+            return 0.0;
+        }
         const TableSample s = C_[j].evaluate(M, L, kappa);
-        out.flags |= s.flags;
+        if (s.flags & (contact_flag_M_below_fit | contact_flag_M_above_fit)) has_C = false;
         return s.value;
     };
     const std::size_t last = w_.size() - 1;
     if (w >= w_[last]) {
         out.k_ratio = ratio_at(last);
         out.C = C_at(last);
+        out.has_C = has_C;
+        if (!has_C) out.C = 0.0;
         if (w > w_[last]) out.flags |= contact_flag_impedance_w_clamped;
         return out;
     }
@@ -84,6 +92,8 @@ ImpedanceSample ImpedanceField::evaluate(double M, double L, double kappa, doubl
     const double s = (w - w_[j]) / (w_[j + 1] - w_[j]);
     out.k_ratio = (1.0 - s) * ratio_at(j) + s * ratio_at(j + 1);
     out.C = (1.0 - s) * C_at(j) + s * C_at(j + 1);
+    out.has_C = has_C;
+    if (!has_C) out.C = 0.0;
     return out;
 }
 

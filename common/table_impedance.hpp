@@ -4,7 +4,9 @@
 /// interpolated like the table's damping (TableField, Kind::power, partial stencil: only the two
 /// bracketing lines in L and kappa must be valid); between the nodes linearly in w. Above the last node the
 /// last node's value is used (flagged contact_flag_impedance_w_clamped). k(w)/k(0) is formed per case from
-/// the same discretization, so a consumer multiplies its own static stiffness by it.
+/// the same discretization, so a consumer multiplies its own static stiffness by it. A state outside the
+/// computed M range of its lines is not covered (no power-law tails: the ratio is not a power law in M).
+/// C is interpolated as ln C where it is positive; the k coverage does not depend on it.
 
 #include "common/ehl_table.hpp"
 #include "common/table_interpolator.hpp"
@@ -16,17 +18,18 @@ namespace common {
 /// Impedance at one state.
 struct ImpedanceSample {
     double k_ratio = 1.0; ///< k(w)/k(0): dynamic over static stiffness [-]
-    double C = 0.0;       ///< damping C(w) (eq 8 convention, Hertzian units) [-]
+    double C = 0.0;       ///< damping C(w) (eq 8 convention, Hertzian units) [-]; 0 when !has_C
+    bool has_C = false;   ///< C(w) is tabulated here
     unsigned flags = 0;   ///< common::ContactFlag bits
 };
 
 class ImpedanceField {
 public:
     ImpedanceField() = default;
-    /// Throws common::Error if the table has no impedance section or no case with every w node valid.
+    /// Throws common::Error if the table has no impedance section or no case with a valid k at every w node.
     ImpedanceField(const EhlTable& table, TableRangePolicy policy = {});
 
-    /// True if every w node's stencil of (M, L, kappa) is valid.
+    /// True if k(w)/k(0) is tabulated at (M, L, kappa): every w node's stencil valid, M inside its lines.
     bool covers(double M, double L, double kappa) const;
     /// Throws common::Error naming the query when !covers(M, L, kappa) or w < 0.
     ImpedanceSample evaluate(double M, double L, double kappa, double w) const;

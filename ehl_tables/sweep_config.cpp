@@ -56,7 +56,8 @@ const common::ConfigSchema& sweep_schema() {
                   "solver retries from lighter loads when a direct start fails");
         s.boolean("sweep.retry", true,
                   "retry a failed case once, starting from its converged neighbour in M");
-        // [damping] must stay the last section (to_toml order): it is cut from the fingerprint when disabled
+        // [damping] and then [impedance] must stay the last sections (to_toml order): each is cut from the
+        // fingerprint when disabled
         const DampingSweep dd;
         s.boolean("damping.enabled", false,
                   "compute the damping section /damping/* from transient runs (issue 6)");
@@ -246,6 +247,19 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
         }
         if (s.impedance_cases.empty())
             cfg.fail("impedance.enabled", "no (kappa, L, M) case lies in the impedance ranges");
+        // every forced run must be a valid input (e.g. >= 8 time steps per period), before any job runs
+        const std::size_t nLM = s.L.size() * s.M.size();
+        for (std::size_t ti : s.impedance_cases)
+            for (double w : zi.w) {
+                const double M = s.M[ti % s.M.size()], L = s.L[(ti % nLM) / s.M.size()], k = s.kappa[ti / nLM];
+                try {
+                    validate(impedance_settings(s, M, L, k, w));
+                } catch (const common::Error& e) {
+                    cfg.fail("impedance.w", "w = " + common::format_value(w) + " at (M = " +
+                                                common::format_value(M) + ", L = " + common::format_value(L) +
+                                                ", kappa = " + common::format_value(k) + "): " + e.what());
+                }
+            }
     }
     s.domain_rule = "ehl::default_domain(M, L, kappa) (steady_solver.cpp): inlet enlarged for small M";
     // Every case must be a valid solver input.
@@ -275,6 +289,24 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
 }
 
 } // namespace
+
+ImpedanceSettings impedance_settings(const SweepConfig& cfg, double M, double L, double kappa, double w) {
+    ImpedanceSettings st;
+    TransientProblem& p = st.run;
+    p.steady = cfg.solver;
+    p.steady.M = M;
+    p.steady.L = L;
+    p.steady.kappa = kappa;
+    p.steady.grid = cfg.impedance.grid > 0 ? cfg.impedance.grid : cfg.grid_for(M);
+    p.steady.domain.reset();
+    p.tol_force = impedance_tol_force;
+    p.tol_residual = impedance_tol_residual;
+    p.lift = 0.0;
+    st.amplitude = cfg.impedance.amplitude;
+    st.fit_periods = cfg.impedance.fit_periods;
+    st.w = w > 0.0 ? w : 1.0;
+    return st;
+}
 
 std::string without_damping_section(const std::string& effective_toml) {
     return effective_toml.substr(

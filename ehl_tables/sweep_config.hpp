@@ -3,6 +3,7 @@
 /// options of `ehl_tables solve` and the Roelands/Dowson-Higginson closure. Strict TOML (common/config).
 
 #include "common/config.hpp"
+#include "ehl_tables/contact_impedance.hpp"
 #include "ehl_tables/steady_solver.hpp"
 
 #include <filesystem>
@@ -85,6 +86,11 @@ struct SweepConfig {
     /// All jobs of the sweep: the stiffness cases (job = table index), the damping jobs, the impedance jobs.
     std::size_t cases() const { return stiffness_cases() + damping_cases.size() + impedance_jobs(); }
 };
+
+/// Settings of the impedance job at (M, L, kappa) and angular frequency w > 0 (w = 0: its run settings for
+/// low_frequency_response): the solver template with the [impedance] grid, tight step tolerances
+/// (impedance_tol_force), no lift, the section's amplitude and fit window.
+ImpedanceSettings impedance_settings(const SweepConfig& cfg, double M, double L, double kappa, double w);
 
 /// The sweep config schema (every key with unit, default, range, doc).
 const common::ConfigSchema& sweep_schema();

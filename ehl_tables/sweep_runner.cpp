@@ -143,16 +143,8 @@ CaseRecord run_impedance_case(const SweepConfig& cfg, const CaseSpec& spec) {
     CaseRecord r;
     r.spec = spec;
     r.attempts = 1;
-    const ImpedanceSweep& z = cfg.impedance;
-    ImpedanceSettings st;
-    TransientProblem& p = st.run;
-    p.steady = problem_of(cfg, spec);
-    if (z.grid > 0) p.steady.grid = z.grid;
-    p.tol_force = impedance_tol_force;
-    p.tol_residual = impedance_tol_residual;
-    p.lift = 0.0;
-    st.amplitude = z.amplitude;
-    st.fit_periods = z.fit_periods;
+    ImpedanceSettings st = impedance_settings(cfg, spec.M, spec.L, spec.kappa, spec.w);
+    const TransientProblem& p = st.run;
     try {
         if (spec.iw == 0) {
             const LowFrequencyResponse lf = low_frequency_response(p);
@@ -163,7 +155,6 @@ CaseRecord run_impedance_case(const SweepConfig& cfg, const CaseSpec& spec) {
                                                               : t::CaseStatus::max_cycles);
             r.reason = lf.reason;
         } else {
-            st.w = spec.w;
             const ImpedancePoint ip = measure_impedance(st);
             r.k = ip.k;
             r.C = ip.C;
@@ -178,8 +169,8 @@ CaseRecord run_impedance_case(const SweepConfig& cfg, const CaseSpec& spec) {
         r.status = static_cast<std::int32_t>(t::CaseStatus::invalid_input);
         r.reason = e.what();
     }
-    if (!std::isfinite(r.k)) r.k = 0.0; // the journal holds finite numbers; the status says why
-    if (!std::isfinite(r.C)) r.C = 0.0;
+    for (double* v : {&r.k, &r.C, &r.fit_rms, &r.delta_inf})
+        if (!std::isfinite(*v)) *v = 0.0; // the journal holds finite numbers; the status says why
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

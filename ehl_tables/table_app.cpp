@@ -116,7 +116,10 @@ int run_lookup(const std::string& path, double M, double L, double kappa, const 
         common::require_range("--w", w, 0.0, 1e3);
     const common::EhlTableSource src(path);
     const common::ImpedanceField* z = src.impedance();
-    if (!ws.empty() && !z) throw common::Error("--w: the table " + path + " has no impedance section");
+    if (!ws.empty() && !z)
+        throw common::Error("--w: the table " + path +
+                            (src.impedance_error().empty() ? std::string(" has no impedance section")
+                                                           : ": " + src.impedance_error()));
     if (!ws.empty() && !z->covers(M, L, kappa))
         throw common::Error(
             "--w: the table's impedance section does not cover M = " + common::format_value(M) +
@@ -143,7 +146,8 @@ int run_lookup(const std::string& path, double M, double L, double kappa, const 
             j["impedance"] = nlohmann::json::array();
             for (std::size_t i = 0; i < ws.size(); ++i)
                 j["impedance"].push_back(
-                    {{"w", ws[i]}, {"k_ratio", zs[i].k_ratio}, {"C", zs[i].C}, {"flags", zs[i].flags}});
+                    {{"w", ws[i]}, {"k_ratio", zs[i].k_ratio}, {"has_C", zs[i].has_C}, {"C", zs[i].C},
+                     {"flags", zs[i].flags}});
         }
         std::cout << j.dump() << "\n";
         return 0;
@@ -155,8 +159,9 @@ int run_lookup(const std::string& path, double M, double L, double kappa, const 
     else
         std::printf("  C: no valid table value here (the bearing simulator then uses eq 11)\n");
     for (std::size_t i = 0; i < ws.size(); ++i)
-        std::printf("  w = %g: k(w)/k(0) = %.6g, C(w) = %.6g%s%s\n", ws[i], zs[i].k_ratio, zs[i].C,
-                    zs[i].flags ? ", " : "", common::describe_contact_flags(zs[i].flags).c_str());
+        std::printf("  w = %g: k(w)/k(0) = %.6g, C(w) = %s%s%s\n", ws[i], zs[i].k_ratio,
+                    zs[i].has_C ? common::format_value(zs[i].C).c_str() : "not tabulated", zs[i].flags ? ", " : "",
+                    common::describe_contact_flags(zs[i].flags).c_str());
     return 0;
 }
 
@@ -292,7 +297,7 @@ int run_info(const std::string& path, bool json) {
         const common::TableImpedance& z = *tab.impedance;
         std::printf("  impedance k(w), C(w) at w = %s (0: steady limit), A = %g, %lld^2\n", axis(z.w).c_str(),
                     z.amplitude, static_cast<long long>(z.grid));
-        common::Table zc({"kappa", "(L, M) cases", "converged", "failed", "k(w_max)/k(0) range"});
+        common::Table zc({"kappa", "(L, M) cases", "all w converged", "with failed w", "k(w_max)/k(0) range"});
         const std::size_t nw = z.w.size();
         for (std::size_t ik = 0; ik < nk; ++ik) {
             std::size_t cases = 0, ok = 0, bad = 0;
@@ -300,14 +305,17 @@ int run_info(const std::string& path, bool json) {
             for (std::size_t iL = 0; iL < nL; ++iL)
                 for (std::size_t iM = 0; iM < nM; ++iM) {
                     const std::size_t i = tab.index(ik, iL, iM);
-                    bool any = false;
+                    bool any = false, all_ok = true, any_bad = false;
                     for (std::size_t iw = 0; iw < nw; ++iw) {
                         const auto st = static_cast<t::CaseStatus>(z.status[z.index(i, iw)]);
+                        all_ok = all_ok && st == t::CaseStatus::converged;
                         if (st == t::CaseStatus::not_computed) continue;
                         any = true;
-                        (st == t::CaseStatus::converged ? ok : bad)++;
+                        any_bad = any_bad || st != t::CaseStatus::converged;
                     }
                     if (any) ++cases;
+                    if (any && all_ok) ++ok;
+                    if (any_bad) ++bad;
                     const auto s0 = z.status[z.index(i, 0)], s1 = z.status[z.index(i, nw - 1)];
                     if (s0 == 0 && s1 == 0) {
                         const double r = z.k[z.index(i, nw - 1)] / z.k[z.index(i, 0)];

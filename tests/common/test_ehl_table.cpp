@@ -542,11 +542,24 @@ TEST(TableImpedance, InterpolatesNodesExactlyAndLinearlyInW) {
                 EXPECT_NEAR(hi.k_ratio, ratio_form(M, k, 3.0), 1e-12);
                 EXPECT_TRUE(hi.flags & contact_flag_impedance_w_clamped);
             }
-    EXPECT_FALSE(f.covers(77.0, 3.0, 0.136)); // the L = 2.5 line has no impedance
+    EXPECT_FALSE(f.covers(25.0, 8.0, 0.136));  // below the computed M range (26.3-549): no tail
+    EXPECT_FALSE(f.covers(700.0, 8.0, 0.136)); // above it
+    EXPECT_FALSE(f.covers(77.0, 3.0, 0.136));  // the L = 2.5 line has no impedance
     EXPECT_FALSE(f.covers(77.0, 8.0, 0.5));   // nor kappa 0.368 / 0.607
     EXPECT_THROW(f.evaluate(77.0, 8.0, 0.5, 1.0), Error);
     EXPECT_THROW(f.evaluate(77.0, 8.0, 0.136, -1.0), Error);
     EXPECT_THROW(ImpedanceField{fit_table()}, Error); // no section
+    // k is covered where C is not (C <= 0 cannot be interpolated as ln C): k from the table, no C
+    EhlTable t2 = impedance_table();
+    for (std::size_t i = 0; i < t2.size(); ++i)
+        t2.impedance->C[t2.impedance->index(i, 2)] = -1e-3;
+    const ImpedanceField f2(t2);
+    ASSERT_TRUE(f2.covers(77.0, 8.0, 0.136));
+    const ImpedanceSample s2 = f2.evaluate(77.0, 8.0, 0.136, 0.7);
+    EXPECT_NEAR(s2.k_ratio, f.evaluate(77.0, 8.0, 0.136, 0.7).k_ratio, 1e-15);
+    EXPECT_FALSE(s2.has_C);
+    EXPECT_EQ(s2.C, 0.0);
+    EXPECT_TRUE(f2.evaluate(77.0, 8.0, 0.136, 0.3).has_C); // between w = 0 and 0.5: both C valid
 }
 
 TEST(TableImpedance, RoundTripAndContactLawResponse) {
@@ -556,6 +569,23 @@ TEST(TableImpedance, RoundTripAndContactLawResponse) {
     const EhlTable back = EhlTable::read(p);
     ASSERT_TRUE(back.impedance);
     EXPECT_EQ(back.impedance->w, t.impedance->w);
+    // the reader refuses a w axis without the steady node and converged cases with k <= 0
+    EhlTable bad = t;
+    bad.impedance->w = {0.1, 0.5, 1.0, 3.0};
+    bad.write(temp("impedance_bad_w.h5"));
+    EXPECT_THROW(EhlTable::read(temp("impedance_bad_w.h5")), Error);
+    bad = t;
+    bad.impedance->k[bad.impedance->index(bad.index(2, 5, 10), 1)] = 0.0;
+    bad.write(temp("impedance_bad_k.h5"));
+    EXPECT_THROW(EhlTable::read(temp("impedance_bad_k.h5")), Error);
+    // a table whose impedance section is unusable still serves its static uses, and says why
+    bad = t;
+    for (auto& st : bad.impedance->status)
+        st = 1;
+    const EhlTableSource broken(bad);
+    EXPECT_EQ(broken.impedance(), nullptr);
+    EXPECT_NE(broken.impedance_error().find("no case has a valid k"), std::string::npos);
+    EXPECT_GT(broken.delta_inf().evaluate(90.0, 12.0, 0.136).value, 0.0);
     EXPECT_EQ(back.impedance->k, t.impedance->k);
     EXPECT_EQ(back.impedance->C, t.impedance->C);
     EXPECT_EQ(back.impedance->status, t.impedance->status);

@@ -81,9 +81,13 @@ TEST(SweepImpedance, JobsScheduleAndErrors) {
         std::string::npos);
     EXPECT_NE(error_of(axes + "[impedance]\nenabled = true\nkappa = [1.0]\nw = []\n").find("impedance.w"),
               std::string::npos);
-    EXPECT_NE(
-        error_of(axes + "[impedance]\nenabled = true\nkappa = [1.0]\nM_min = 100.0\n").find("impedance"),
-        std::string::npos);
+    EXPECT_NE(error_of(axes + "[impedance]\nenabled = true\nkappa = [1.0]\nM_min = 100.0\n")
+                  .find("impedance.enabled = true: no (kappa, L, M) case lies in the impedance ranges"),
+              std::string::npos);
+    // too few time steps per period on the run's grid: refused before any job runs, naming the key
+    const std::string infeasible = error_of(axes + "[impedance]\nenabled = true\nkappa = [1.0]\nw = [50.0]\n");
+    EXPECT_NE(infeasible.find("impedance.w"), std::string::npos) << infeasible;
+    EXPECT_NE(infeasible.find("fewer than 8 time steps"), std::string::npos) << infeasible;
     EXPECT_NE(
         error_of(axes + "[impedance]\nenabled = true\nkappa = [1.0]\ngrid = 40\n").find("impedance.grid"),
         std::string::npos);
