@@ -2,6 +2,7 @@
 #include "ehl_tables/sweep_config.hpp"
 #include "ehl_tables/sweep_journal.hpp"
 #include "ehl_tables/sweep_runner.hpp"
+#include "sweep_test_support.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -14,19 +15,11 @@ namespace {
 const char* tiny = "[axes]\nM = [10.0, 20.0]\nL = [2.5, 10.0]\nkappa = [0.5, 1.0]\n[solver]\ngrid = 33\n";
 
 std::string error_of(const std::string& text) {
-    try {
-        parse_sweep_config(text, "sweep.toml");
-    } catch (const common::Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::sweep_config_error(text);
 }
 
 fs::path fresh(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / "ehlb_test_sweep" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return test::fresh_directory("ehlb_test_sweep", name);
 }
 } // namespace
 

@@ -8,6 +8,7 @@
 #include "ehl_tables/sweep_config.hpp"
 #include "ehl_tables/sweep_journal.hpp"
 #include "ehl_tables/sweep_runner.hpp"
+#include "sweep_test_support.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -21,12 +22,7 @@ const std::string axes =
     "[axes]\nM = [10.0, 20.0, 40.0]\nL = [2.5, 10.0]\nkappa = [0.5, 1.0]\n[solver]\ngrid = 33\n";
 
 std::string error_of(const std::string& text) {
-    try {
-        parse_sweep_config(text, "sweep.toml");
-    } catch (const common::Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::sweep_config_error(text);
 }
 } // namespace
 

@@ -9,6 +9,7 @@
 #include "ehl_tables/sweep_config.hpp"
 #include "ehl_tables/sweep_journal.hpp"
 #include "ehl_tables/sweep_runner.hpp"
+#include "sweep_test_support.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -23,19 +24,11 @@ const std::string axes =
 const std::string section = "[impedance]\nenabled = true\nw = [1.0, 2.0]\nkappa = [1.0]\nM_max = 20.0\n";
 
 std::string error_of(const std::string& text) {
-    try {
-        parse_sweep_config(text, "sweep.toml");
-    } catch (const common::Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::sweep_config_error(text);
 }
 
 fs::path fresh(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / "ehlb_test_sweep_impedance" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return test::fresh_directory("ehlb_test_sweep_impedance", name);
 }
 } // namespace
 
@@ -85,7 +78,8 @@ TEST(SweepImpedance, JobsScheduleAndErrors) {
                   .find("impedance.enabled = true: no (kappa, L, M) case lies in the impedance ranges"),
               std::string::npos);
     // too few time steps per period on the run's grid: refused before any job runs, naming the key
-    const std::string infeasible = error_of(axes + "[impedance]\nenabled = true\nkappa = [1.0]\nw = [50.0]\n");
+    const std::string infeasible =
+        error_of(axes + "[impedance]\nenabled = true\nkappa = [1.0]\nw = [50.0]\n");
     EXPECT_NE(infeasible.find("impedance.w"), std::string::npos) << infeasible;
     EXPECT_NE(infeasible.find("fewer than 8 time steps"), std::string::npos) << infeasible;
     EXPECT_NE(
