@@ -318,42 +318,31 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
                 }
                 seeded_stiffness = seed.size();
             }
-            if (!o.damping_from.empty()) {
-                DampingReuse reuse =
-                    damping_records_from_table(cfg, common::EhlTable::read(o.damping_from), o.damping_from);
-                if (retry_damping) {
+            // the reused jobs of one kind, less the failed ones when they are to be recomputed
+            auto take = [&](JobReuse reuse, bool retry, const char* kind, const std::string& from,
+                            std::size_t jobs) {
+                if (retry) {
                     const std::size_t n = reuse.records.size();
                     reuse.records.erase(std::remove_if(reuse.records.begin(), reuse.records.end(), failed),
                                         reuse.records.end());
                     retried += n - reuse.records.size();
                 }
                 if (!reuse.not_reused.empty())
-                    std::fprintf(stderr, "sweep: no damping jobs taken from %s: %s\n", o.damping_from.c_str(),
+                    std::fprintf(stderr, "sweep: no %s jobs taken from %s: %s\n", kind, from.c_str(),
                                  reuse.not_reused.c_str());
                 else
-                    std::fprintf(stderr, "sweep: %zu of %zu damping jobs taken from %s\n",
-                                 reuse.records.size(), cfg.damping_cases.size(), o.damping_from.c_str());
+                    std::fprintf(stderr, "sweep: %zu of %zu %s jobs taken from %s\n", reuse.records.size(),
+                                 jobs, kind, from.c_str());
                 seed.insert(seed.end(), std::make_move_iterator(reuse.records.begin()),
                             std::make_move_iterator(reuse.records.end()));
-            }
-            if (!o.impedance_from.empty()) {
-                ImpedanceReuse reuse = impedance_records_from_table(
-                    cfg, common::EhlTable::read(o.impedance_from), o.impedance_from);
-                if (retry_impedance) {
-                    const std::size_t n = reuse.records.size();
-                    reuse.records.erase(std::remove_if(reuse.records.begin(), reuse.records.end(), failed),
-                                        reuse.records.end());
-                    retried += n - reuse.records.size();
-                }
-                if (!reuse.not_reused.empty())
-                    std::fprintf(stderr, "sweep: no impedance jobs taken from %s: %s\n",
-                                 o.impedance_from.c_str(), reuse.not_reused.c_str());
-                else
-                    std::fprintf(stderr, "sweep: %zu of %zu impedance jobs taken from %s\n",
-                                 reuse.records.size(), cfg.impedance_jobs(), o.impedance_from.c_str());
-                seed.insert(seed.end(), std::make_move_iterator(reuse.records.begin()),
-                            std::make_move_iterator(reuse.records.end()));
-            }
+            };
+            if (!o.damping_from.empty())
+                take(damping_records_from_table(cfg, common::EhlTable::read(o.damping_from), o.damping_from),
+                     retry_damping, "damping", o.damping_from, cfg.damping_cases.size());
+            if (!o.impedance_from.empty())
+                take(impedance_records_from_table(cfg, common::EhlTable::read(o.impedance_from),
+                                                  o.impedance_from),
+                     retry_impedance, "impedance", o.impedance_from, cfg.impedance_jobs());
             SweepJournal j = o.resume ? SweepJournal::resume(out, cfg) : SweepJournal::create(out, cfg);
             if (!seed.empty()) { // journaled like finished cases, so a killed run resumes normally
                 j.open_part(-1);

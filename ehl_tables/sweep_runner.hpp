@@ -77,11 +77,12 @@ std::vector<CaseRecord> stiffness_records_from_table(const SweepConfig& cfg, con
 std::string damping_run_settings_difference(const std::string& a_effective_toml,
                                             const std::string& b_effective_toml);
 
-/// Damping jobs of cfg already present in a finished table (`ehl_tables sweep --damping-from`).
-struct DampingReuse {
-    std::vector<CaseRecord> records; ///< C, status, numerical_error, fit_rms, estimate grid, failure reason
+/// Jobs of cfg already present in a finished table (`ehl_tables sweep --damping-from / --impedance-from`).
+struct JobReuse {
+    std::vector<CaseRecord> records; ///< the jobs' results and failure reasons as the table holds them
     std::string not_reused;          ///< why none were taken (empty if the settings matched)
 };
+using DampingReuse = JobReuse;
 
 /// The damping records of a finished table for the damping jobs of cfg that it holds. Throws common::Error
 /// naming `source` unless the table's axes and solver settings equal cfg's and cfg has an enabled [damping]
@@ -91,11 +92,8 @@ struct DampingReuse {
 DampingReuse damping_records_from_table(const SweepConfig& cfg, const common::EhlTable& table,
                                         const std::string& source);
 
-/// Impedance jobs of cfg already present in a finished table (`ehl_tables sweep --impedance-from`).
-struct ImpedanceReuse {
-    std::vector<CaseRecord> records; ///< k, C, status per (case, w) found in the table (by equal w)
-    std::string not_reused;          ///< why none were taken (empty if the settings matched)
-};
+/// Impedance jobs of cfg already present in a finished table: k, C, status per (case, w), by equal w.
+using ImpedanceReuse = JobReuse;
 
 /// The impedance records of a finished table for the impedance jobs of cfg that it holds (same w value).
 /// Throws common::Error naming `source` unless the table's axes and solver settings equal cfg's; gives none,
