@@ -25,6 +25,8 @@ add_library(bearing
   # transient dynamics (issue 7): tabulated contact laws, Newmark + modified Newton-Raphson, random
   # excitation, Welch FRFs, modal damping, the transient analysis and command
   contact_interpolant.cpp
+  block_diagonal.cpp
+  dense_matvec.cpp
   newmark.cpp
   excitation.cpp
   frf.cpp

@@ -46,11 +46,9 @@ BearingModel::BearingModel(const BearingConfig& cfg, std::shared_ptr<const Outer
     psi_.assign(balls_, Eigen::Matrix<double, 2, Eigen::Dynamic>(2, n_ring_));
     mean_alpha_ = g.free_contact_angle();
     {
-        // The CMS ring matrices are block diagonal: keep a sparse copy (exact zeros pruned) for
-        // internal_force.
-        const Eigen::MatrixXd& k = ring_->stiffness();
-        ring_k_sparse_ = k.sparseView(0.0, 0.0);
-        ring_k_is_sparse_ = ring_k_sparse_.nonZeros() < 0.3 * static_cast<double>(k.size());
+        // The CMS ring matrices are block diagonal (one block per harmonic and type): internal_force applies
+        // the stiffness block by block.
+        ring_k_blocks_ = BlockDiagonal::from_dense(ring_->stiffness(), 32);
     }
     set_speed(cfg_.operating.shaft_speed_rpm);
     set_time(0.0);
@@ -123,16 +121,25 @@ void BearingModel::compact_maps() {
             }
             break;
         }
-    map_r_.resize(balls_);
-    map_z_.resize(balls_);
+    const int cr = static_cast<int>(map_cols_r_.size()), cz = static_cast<int>(map_cols_z_.size());
+    map_r_.resize(balls_, cr);
+    map_z_.resize(balls_, cz);
     for (int s = 0; s < balls_; ++s) {
-        map_r_[s].resize(map_cols_r_.size());
-        map_z_[s].resize(map_cols_z_.size());
-        for (std::size_t k = 0; k < map_cols_r_.size(); ++k)
-            map_r_[s][k] = psi_[s](0, map_cols_r_[k]);
-        for (std::size_t k = 0; k < map_cols_z_.size(); ++k)
-            map_z_[s][k] = psi_[s](1, map_cols_z_[k]);
+        for (int k = 0; k < cr; ++k)
+            map_r_(s, k) = psi_[s](0, map_cols_r_[k]);
+        for (int k = 0; k < cz; ++k)
+            map_z_(s, k) = psi_[s](1, map_cols_z_[k]);
     }
+    map_r_cols_ = map_r_;
+    map_z_cols_ = map_z_;
+    gather_r_.resize(cr, 2);
+    gather_z_.resize(cz, 2);
+    motion_r_.resize(balls_, 2);
+    motion_z_.resize(balls_, 2);
+    push_r_.resize(balls_);
+    push_z_.resize(balls_);
+    scatter_r_.resize(cr);
+    scatter_z_.resize(cz);
 }
 
 double BearingModel::set_reference(const Eigen::VectorXd& x) {
@@ -243,17 +250,51 @@ void BearingModel::build_interpolants() {
 }
 
 namespace {
-/// sum_k w_k q[cols_k] and the same for qd (compact raceway map row, hand loop).
-inline void map_row(const std::vector<double>& w, const std::vector<int>& cols, const double* q,
-                    const double* qd, double& u, double& ud) {
-    double a = 0.0, b = 0.0;
-    const std::size_t n = cols.size();
-    for (std::size_t k = 0; k < n; ++k) {
-        a += w[k] * q[cols[k]];
-        b += w[k] * qd[cols[k]];
+/// g(k, 0) = q[cols_k], g(k, 1) = qd[cols_k] (the ring coordinates a compact raceway map uses).
+inline void gather(const std::vector<int>& cols, const double* q, const double* qd,
+                   Eigen::Matrix<double, Eigen::Dynamic, 2>& g) {
+    const int n = static_cast<int>(cols.size());
+    for (int k = 0; k < n; ++k) {
+        g(k, 0) = q[cols[k]];
+        g(k, 1) = qd[cols[k]];
     }
-    u = a;
-    ud = b;
+}
+/// m(s, c) = sum_k w(s, k) g(k, c) for c = 0, 1 with w column-major (balls contiguous), so that the loop
+/// over the balls vectorises (a few balls x a few dozen columns, where Eigen's general product spends more
+/// time packing than multiplying).
+inline void map_motion(const Eigen::MatrixXd& w, const Eigen::Matrix<double, Eigen::Dynamic, 2>& g,
+                       Eigen::Matrix<double, Eigen::Dynamic, 2>& m) {
+    const Eigen::Index nb = w.rows(), nc = w.cols();
+    const double* g0 = g.col(0).data();
+    const double* g1 = g.col(1).data();
+    double* m0 = m.col(0).data();
+    double* m1 = m.col(1).data();
+    for (Eigen::Index s = 0; s < nb; ++s)
+        m0[s] = m1[s] = 0.0;
+    for (Eigen::Index k = 0; k < nc; ++k) {
+        const double* col = w.col(k).data();
+        const double a = g0[k], b = g1[k];
+        for (Eigen::Index s = 0; s < nb; ++s) {
+            m0[s] += col[s] * a;
+            m1[s] += col[s] * b;
+        }
+    }
+}
+/// f[cols_k] -= sum_s w(s, k) p(s): the ring generalised forces of the outer contacts (h: scratch).
+inline void map_push(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& w,
+                     const Eigen::VectorXd& p, const std::vector<int>& cols, Eigen::VectorXd& h, double* f) {
+    const Eigen::Index nb = w.rows(), nc = w.cols();
+    double* hp = h.data();
+    for (Eigen::Index k = 0; k < nc; ++k)
+        hp[k] = 0.0;
+    for (Eigen::Index s = 0; s < nb; ++s) {
+        const double* row = w.row(s).data();
+        const double ps = p(s);
+        for (Eigen::Index k = 0; k < nc; ++k)
+            hp[k] += row[k] * ps;
+    }
+    for (Eigen::Index k = 0; k < nc; ++k)
+        f[cols[static_cast<std::size_t>(k)]] -= hp[k];
 }
 /// Dry Hertz f = k delta^1.5, df/ddelta = 1.5 k delta^0.5 (zero when open), as common::DryHertzLaw.
 inline common::ContactResponse hertz(double k, double delta) {
@@ -276,23 +317,19 @@ void BearingModel::internal_force(const Eigen::VectorXd& x, const Eigen::VectorX
     const double* q = x.data();
     const double* qd = xdot.data();
     double* fr = f.data();
-    if (ring_k_is_sparse_) {
-        const int* outer = ring_k_sparse_.outerIndexPtr();
-        const int* inner = ring_k_sparse_.innerIndexPtr();
-        const double* val = ring_k_sparse_.valuePtr();
-        for (int i = 0; i < nr; ++i) {
-            double acc = 0.0;
-            for (int k = outer[i]; k < outer[i + 1]; ++k)
-                acc += val[k] * q[inner[k]];
-            fr[i] = acc;
-        }
-    } else {
+    if (ring_k_blocks_.valid())
+        ring_k_blocks_.apply(q, fr);
+    else
         f.head(nr).noalias() = ring_->stiffness() * x.head(nr);
-    }
     f.tail(n - nr).setZero();
     const double omega = rpm_to_rad_s(speed_rpm_);
     const bool fixed_damping = cfg_.contact.damping == ContactDamping::fixed;
     const bool fast = interpolation_ && !interp_i_.empty();
+    // raceway displacement and velocity at every outer contact: one product per component
+    gather(map_cols_r_, q, qd, gather_r_);
+    gather(map_cols_z_, q, qd, gather_z_);
+    map_motion(map_r_cols_, gather_r_, motion_r_);
+    map_motion(map_z_cols_, gather_z_, motion_z_);
     for (int s = 0; s < balls_; ++s) {
         const int j = ball_index(s);
         // Ball centre relative to the groove centres from the small offsets d_m/2 - r_c (no cancellation of
@@ -316,9 +353,8 @@ void BearingModel::internal_force(const Eigen::VectorXd& x, const Eigen::VectorX
         const double ci = fixed_damping ? cfg_.contact.fixed_damping : ri.damping;
 
         // Outer contact: groove centre moves with the raceway displacement at the contact point.
-        double ur, uz, udr, udz;
-        map_row(map_r_[s], map_cols_r_, q, qd, ur, udr);
-        map_row(map_z_[s], map_cols_z_, q, qd, uz, udz);
+        const double ur = motion_r_(s, 0), udr = motion_r_(s, 1);
+        const double uz = motion_z_(s, 0), udz = motion_z_(s, 1);
         const double gox = ((0.5 * g.pitch_diameter - r_co_) + v) - ur, goz = bz - uz;
         const double lo = std::sqrt(gox * gox + goz * goz);
         const double nox = gox / lo, noz = goz / lo;
@@ -337,12 +373,12 @@ void BearingModel::internal_force(const Eigen::VectorXd& x, const Eigen::VectorX
         const double Fo = ro.force + co * do_dot;
         fr[j] += Fi * nix + Fo * nox;
         fr[j + 1] += Fi * niz + Fo * noz;
-        const double pr = Fo * nox, pz = Fo * noz;
-        for (std::size_t k = 0; k < map_cols_r_.size(); ++k)
-            fr[map_cols_r_[k]] -= map_r_[s][k] * pr;
-        for (std::size_t k = 0; k < map_cols_z_.size(); ++k)
-            fr[map_cols_z_[k]] -= map_z_[s][k] * pz;
+        push_r_(s) = Fo * nox;
+        push_z_(s) = Fo * noz;
     }
+    // ring generalised forces of the outer contacts: -psi^T (F_o n_o), summed over the balls
+    map_push(map_r_, push_r_, map_cols_r_, scatter_r_, fr);
+    map_push(map_z_, push_z_, map_cols_z_, scatter_z_, fr);
 }
 
 void BearingModel::contact_approaches(const Eigen::VectorXd& x, Eigen::VectorXd& inner,
@@ -356,9 +392,11 @@ void BearingModel::contact_approaches(const Eigen::VectorXd& x, Eigen::VectorXd&
         const double v = x(j), bz = x(j + 1);
         const double gix = (0.5 * g.pitch_diameter - r_ci_) + v;
         inner(s) = std::sqrt(gix * gix + bz * bz) - li0_;
-        double ur, uz, dummy_r, dummy_z;
-        map_row(map_r_[s], map_cols_r_, q, q, ur, dummy_r);
-        map_row(map_z_[s], map_cols_z_, q, q, uz, dummy_z);
+        double ur = 0.0, uz = 0.0;
+        for (std::size_t k = 0; k < map_cols_r_.size(); ++k)
+            ur += map_r_(s, static_cast<Eigen::Index>(k)) * q[map_cols_r_[k]];
+        for (std::size_t k = 0; k < map_cols_z_.size(); ++k)
+            uz += map_z_(s, static_cast<Eigen::Index>(k)) * q[map_cols_z_[k]];
         const double gox = ((0.5 * g.pitch_diameter - r_co_) + v) - ur, goz = bz - uz;
         outer(s) = std::sqrt(gox * gox + goz * goz) - lo0_;
     }

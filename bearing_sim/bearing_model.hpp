@@ -13,12 +13,12 @@
 /// Sign: with the outer ring pushed to +z the outer normals point to -z; reported angles are |alpha|.
 
 #include "bearing_sim/bearing_config.hpp"
+#include "bearing_sim/block_diagonal.hpp"
 #include "bearing_sim/contact_interpolant.hpp"
 #include "bearing_sim/outer_ring.hpp"
 #include "common/contact_law.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
 #include <memory>
 #include <vector>
 
@@ -140,8 +140,7 @@ private:
     double mean_alpha_ = 0.0;
     bool maps_valid_ = false;
     // fast residual path (internal_force)
-    Eigen::SparseMatrix<double, Eigen::RowMajor> ring_k_sparse_;
-    bool ring_k_is_sparse_ = false;
+    BlockDiagonal ring_k_blocks_; ///< ring stiffness by diagonal blocks (CMS harmonics) when block diagonal
     bool interpolation_ = false;
     ContactInterpolantOptions interpolation_options_;
     std::vector<double> delta_ref_i_, delta_ref_o_;
@@ -151,7 +150,13 @@ private:
     // Compact raceway maps for internal_force: the ring coordinates that can enter u_r (row 0) and u_z
     // (row 1) of a map (the CMS maps are sparse: constraint coordinates only), and each ball's values there.
     std::vector<int> map_cols_r_, map_cols_z_;
-    std::vector<std::vector<double>> map_r_, map_z_;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> map_r_, map_z_; ///< balls x cols
+    Eigen::MatrixXd map_r_cols_, map_z_cols_; ///< the same, column-major (balls contiguous)
+    // internal_force scratch: gathered [q qd] at the map columns, raceway motion [u ud] per ball, and the
+    // outer contact force components per ball and their ring generalised forces at the map columns
+    mutable Eigen::Matrix<double, Eigen::Dynamic, 2> gather_r_, gather_z_;
+    mutable Eigen::Matrix<double, Eigen::Dynamic, 2> motion_r_, motion_z_;
+    mutable Eigen::VectorXd push_r_, push_z_, scatter_r_, scatter_z_;
     void compact_maps();
     void update_maps();
     void build_interpolants();

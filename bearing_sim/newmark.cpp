@@ -1,5 +1,6 @@
 #include "bearing_sim/newmark.hpp"
 
+#include "bearing_sim/dense_matvec.hpp"
 #include "common/error.hpp"
 
 #include <Eigen/Cholesky>
@@ -65,29 +66,16 @@ NewmarkIntegrator::NewmarkIntegrator(DynamicSystem& system, const NewmarkOptions
     const Eigen::MatrixXd& M = sys_.mass();
     if (M.rows() != n_ || M.cols() != n_)
         throw Error("Newmark: mass matrix size does not match the system size");
-    mass_sp_ = M.sparseView(0.0, 0.0);
-    mass_sparse_ = mass_sp_.nonZeros() < 0.3 * static_cast<double>(M.size());
+    mass_blocks_ = BlockDiagonal::from_dense(M, 32);
     for (Eigen::VectorXd* v : {&x1_, &v1_, &a1_, &fint_, &fext_, &ma_, &r_, &d_, &a_prev_, &a_prev2_})
         v->setZero(n_);
 }
 
 void NewmarkIntegrator::apply_mass(const Eigen::VectorXd& a, Eigen::VectorXd& out) const {
-    if (mass_sparse_) {
-        // Hand loop over the compressed rows (several times faster than Eigen's generic sparse product).
-        const int* outer = mass_sp_.outerIndexPtr();
-        const int* inner = mass_sp_.innerIndexPtr();
-        const double* val = mass_sp_.valuePtr();
-        const double* pa = a.data();
-        double* po = out.data();
-        for (int i = 0; i < n_; ++i) {
-            double acc = 0.0;
-            for (int k = outer[i]; k < outer[i + 1]; ++k)
-                acc += val[k] * pa[inner[k]];
-            po[i] = acc;
-        }
-    } else {
+    if (mass_blocks_.valid())
+        mass_blocks_.apply(a.data(), out.data());
+    else
         out.noalias() = sys_.mass() * a;
-    }
 }
 
 void NewmarkIntegrator::refresh(const Eigen::VectorXd& x, const Eigen::VectorXd& v) {
@@ -180,7 +168,7 @@ void NewmarkIntegrator::step() {
         double dn = inv_norm_ * rn;
         const bool bound_passes = rn <= r_tol && dn <= d_tol;
         if (!bound_passes) {
-            d_.noalias() = keff_inv_ * r_;
+            dense_matvec(n_, keff_inv_.data(), r_.data(), d_.data());
             ++stats_.solves;
             dn = d_.lpNorm<Eigen::Infinity>();
         }
@@ -202,7 +190,7 @@ void NewmarkIntegrator::step() {
             refreshes < opt_.max_refreshes_per_step) {
             refresh(x1_, v1_);
             ++refreshes;
-            d_.noalias() = keff_inv_ * r_;
+            dense_matvec(n_, keff_inv_.data(), r_.data(), d_.data());
             ++stats_.solves;
             dn = d_.lpNorm<Eigen::Infinity>();
         } else if (k > 0) {

@@ -26,11 +26,12 @@
 ///
 /// The factorised K_eff is kept as its explicit inverse (Cholesky when symmetric positive definite, LU
 /// otherwise): one dense matrix-vector product per correction, which for the ~100-DOF bearing is several
-/// times faster than triangular solves. M is applied as a sparse product when it is sparse (block-diagonal
-/// CMS mass). No allocation per step.
+/// times faster than triangular solves. M is applied block by block when it is block diagonal (the CMS
+/// ring's harmonics, the balls; BlockDiagonal). No allocation per step.
+
+#include "bearing_sim/block_diagonal.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
 #include <functional>
 #include <string>
 
@@ -144,8 +145,7 @@ private:
     NewmarkStats stats_;
     bool initialized_ = false;
     // mass operator
-    bool mass_sparse_ = false;
-    Eigen::SparseMatrix<double, Eigen::RowMajor> mass_sp_;
+    BlockDiagonal mass_blocks_; ///< M as dense diagonal blocks when it is block diagonal (CMS ring, balls)
     // effective matrix and work vectors (no allocation per step)
     Eigen::MatrixXd K_, C_, keff_inv_;
     double inv_norm_ = 0.0; ///< |K_eff^-1|_inf

@@ -32,6 +32,7 @@ target_compile_definitions(bench_transient PRIVATE EHLB_SOURCE_DIR="${CMAKE_SOUR
 ehlb_add_test(test_transient
   SOURCES
     test_newmark.cpp
+    test_linear_kernels.cpp
     test_frf.cpp
     test_transient.cpp
   LIBS bearing
