@@ -71,7 +71,11 @@ const common::ConfigSchema& sweep_schema() {
         s.real_list("damping.L_min", std::vector<double>{0.0}, "",
                     "smallest L of the damping jobs: one value for every damping.kappa, or one per kappa",
                     0.0, 100.0);
-        s.integer("damping.grid", 0, "grid of the base transient run (0 = solver.grid)", 0, 4097);
+        s.integer(
+            "damping.grid", 0,
+            "grid of the base transient run (0 = the case's stiffness grid: solver.grid, or solver.fine_grid "
+            "for M >= solver.fine_grid_M)",
+            0, 4097);
         s.integer("damping.coarse_grid", 0, "grid of the spatial error estimate (0 = (grid + 1)/2)", 0, 4097);
         s.real("damping.dt", 0.0, "", "time step dT (0 = mesh size dX of the base grid)", 0.0, 10.0);
         s.real("damping.dt_ratio", dd.dt_ratio, "",
@@ -251,7 +255,8 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
         const std::size_t nLM = s.L.size() * s.M.size();
         for (std::size_t ti : s.impedance_cases)
             for (double w : zi.w) {
-                const double M = s.M[ti % s.M.size()], L = s.L[(ti % nLM) / s.M.size()], k = s.kappa[ti / nLM];
+                const double M = s.M[ti % s.M.size()], L = s.L[(ti % nLM) / s.M.size()],
+                             k = s.kappa[ti / nLM];
                 try {
                     validate(impedance_settings(s, M, L, k, w));
                 } catch (const common::Error& e) {
@@ -297,7 +302,8 @@ ImpedanceSettings impedance_settings(const SweepConfig& cfg, double M, double L,
     p.steady.M = M;
     p.steady.L = L;
     p.steady.kappa = kappa;
-    p.steady.grid = cfg.impedance.grid > 0 ? cfg.impedance.grid : cfg.grid_for(M);
+    // one grid for the whole section (the table records it as /impedance's grid): no solver.fine_grid rule
+    p.steady.grid = cfg.impedance.grid > 0 ? cfg.impedance.grid : cfg.solver.grid;
     p.steady.domain.reset();
     p.tol_force = impedance_tol_force;
     p.tol_residual = impedance_tol_residual;

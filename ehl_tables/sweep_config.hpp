@@ -23,7 +23,7 @@ struct DampingSweep {
     double M_max = 1e9;               ///< largest M with damping [-]
     double L_max = 100.0;             ///< largest L with damping [-]
     std::vector<double> L_min{0.0};   ///< smallest L with damping, one for all kappa or one per kappa [-]
-    int grid = 0;                     ///< grid of the base run (0 = solver.grid) [-]
+    int grid = 0;                     ///< grid of the base run (0 = the case's stiffness grid, grid_for(M)) [-]
     int coarse_grid = 0;              ///< grid of the spatial error estimate (0 = (grid + 1)/2) [-]
     double dt = 0.0;                  ///< time step (0 = dX of the base grid) [-]
     double dt_ratio = 0.5;            ///< time step of the temporal error estimate = dt_ratio * dt [-]

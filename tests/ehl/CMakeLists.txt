@@ -42,6 +42,13 @@ ehlb_add_script_test(Sweep.DampingKillAndResume
   LABELS mpi
   TIMEOUT 600
   SERIAL)
+# Impedance section: --impedance-from with --retry-failed (impedance | stiffness | all) on an edited tiny table
+# (33^2, 2 ranks), `info` and `lookup --w` on the shipped table against h5py, their errors (about 15 s).
+ehlb_add_script_test(Sweep.ImpedanceRetryInfoLookup
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_impedance_cli_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/sweep_impedance_cli
+  LABELS mpi
+  TIMEOUT 300
+  SERIAL)
 
 # `ehl_tables solve` outputs: JSON keys, HDF5 fields/axes/input attributes, --config = flags (33^2, < 10 s).
 ehlb_add_script_test(Solve.OutputsJsonHdf5Config
