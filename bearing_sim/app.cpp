@@ -197,6 +197,7 @@ nlohmann::json static_json(const BearingModel& model, const StaticResult& s) {
 }
 
 nlohmann::json modes_json(const BearingModel& model, const std::vector<BearingMode>& modes) {
+    const ModalDamping damping = model.config().analysis.modal_damping;
     nlohmann::json j;
     j["speed_rpm"] = model.speed_rpm();
     j["modes"] = nlohmann::json::array();
@@ -209,6 +210,11 @@ nlohmann::json modes_json(const BearingModel& model, const std::vector<BearingMo
             e["f_static_hz"] = m.static_f_hz;
             e["dynamic_iterations"] = m.dynamic_iterations;
             e["dynamic_notes"] = common::describe_contact_flags(m.dynamic_flags);
+        }
+        if (damping != ModalDamping::none) {
+            e["zeta"] = std::isfinite(m.zeta) ? nlohmann::json(m.zeta) : nlohmann::json(nullptr);
+            if (damping == ModalDamping::dynamic)
+                e["damping_notes"] = common::describe_contact_flags(m.damping_flags);
         }
         j["modes"].push_back(std::move(e));
     }
@@ -239,15 +245,18 @@ void print_static(std::ostream& os, const StaticResult& s) {
     if (!notes.outer.empty()) os << "outer contacts: " << notes.outer << "\n";
 }
 
-void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool ring_only) {
+void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool ring_only,
+                 ModalDamping damping) {
     bool dynamic = false;
-    unsigned flags = 0;
+    unsigned flags = 0, dflags = 0;
     for (const auto& m : modes) {
         dynamic = dynamic || m.dynamic_iterations > 0;
         flags |= m.dynamic_flags;
+        dflags |= m.damping_flags;
     }
     std::vector<std::string> cols{"mode", "f_hz", "label", "harmonic", "ball_energy"};
     if (dynamic) cols.push_back("f_static_hz");
+    if (damping != ModalDamping::none) cols.push_back("zeta");
     common::Table t(cols);
     int k = 0;
     for (const auto& m : modes) {
@@ -260,11 +269,17 @@ void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool r
             .add(static_cast<double>(m.harmonic))
             .add(m.ball_fraction);
         if (dynamic) t.add(m.dynamic_iterations > 0 ? m.static_f_hz : m.f_hz);
+        if (damping != ModalDamping::none) t.add(m.zeta);
     }
     os << t.pretty(5);
     if (dynamic)
         os << "dynamic contact stiffness (each mode at its own frequency)"
            << (flags ? ": " + common::describe_contact_flags(flags) : std::string()) << "\n";
+    if (damping == ModalDamping::constant)
+        os << "modal damping: phi^T C phi / (2 omega) with the contact dampers (contact.damping)\n";
+    if (damping == ModalDamping::dynamic)
+        os << "modal damping: phi^T C(f) phi / (2 omega), each contact's C(w) at the mode's own frequency"
+           << (dflags ? ": " + common::describe_contact_flags(dflags) : std::string()) << "\n";
 }
 
 /// Progress lines on stderr ("done/total, ETA").
@@ -320,13 +335,15 @@ int run_analysis(const CommonOptions& o, Task task) {
         if (!o.json) print_static(std::cout, s);
         j["static"] = static_json(model, s);
         if (do_modes) {
-            const auto& modes = modes_store =
+            auto& modes = modes_store =
                 solve_modes(model, s.x, cfg.analysis.max_frequency_hz, 1000, cfg.contact.dynamic_stiffness);
+            if (cfg.analysis.modal_damping != ModalDamping::none)
+                modal_damping(model, s.x, modes, cfg.analysis.modal_damping == ModalDamping::dynamic);
             writes.push_back([&] { write_modes(out, cfg, *model_store, modes_store); });
             if (!o.json) {
                 std::cout << "\nnatural frequencies below " << cfg.analysis.max_frequency_hz
                           << " Hz (ball modes omitted; all in modes.csv):\n";
-                print_modes(std::cout, modes, true);
+                print_modes(std::cout, modes, true, cfg.analysis.modal_damping);
             }
             const nlohmann::json mj = modes_json(model, modes);
             j["speed_rpm"] = mj["speed_rpm"];

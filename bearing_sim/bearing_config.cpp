@@ -106,6 +106,13 @@ const common::ConfigSchema& bearing_schema() {
         s.boolean("analysis.modes", true, "bearing_sim run: eigenfrequencies at operating.shaft_speed");
         s.boolean("analysis.sweep", true, "bearing_sim run: speed sweep (Figures 10-12)");
         s.real("analysis.max_frequency", 20000.0, "Hz", "highest natural frequency reported", 0.0, 1e7, true);
+        s.string(
+            "analysis.modal_damping", "none",
+            "modal damping ratios of the eigen-analysis (bearing_sim modes, run): none, constant (phi^T C "
+            "phi / (2 omega) with the contact.damping dampers) or dynamic (the same with each contact's "
+            "C(w) at the mode's own frequency from the table's impedance section; needs contact.model = "
+            "ehl-table)",
+            {"none", "constant", "dynamic"});
 
         s.string("output.directory", "results/bearing", "directory for result files (created if missing)");
 
@@ -195,6 +202,18 @@ std::string to_string(ContactDamping d) {
         return "table";
     case ContactDamping::fixed:
         return "fixed";
+    }
+    return "?";
+}
+
+std::string to_string(ModalDamping d) {
+    switch (d) {
+    case ModalDamping::none:
+        return "none";
+    case ModalDamping::constant:
+        return "constant";
+    case ModalDamping::dynamic:
+        return "dynamic";
     }
     return "?";
 }
@@ -366,6 +385,13 @@ BearingConfig build(common::Config cfg) {
     an.modes = cfg.boolean("analysis.modes");
     an.sweep = cfg.boolean("analysis.sweep");
     an.max_frequency_hz = cfg.real("analysis.max_frequency");
+    const std::string md = cfg.string("analysis.modal_damping");
+    an.modal_damping = md == "none"       ? ModalDamping::none
+                       : md == "constant" ? ModalDamping::constant
+                                          : ModalDamping::dynamic;
+    if (an.modal_damping == ModalDamping::dynamic && c.model != ContactModel::ehl_table)
+        cfg.fail("analysis.modal_damping",
+                 "= dynamic needs contact.model = ehl-table (a table with /impedance)");
 
     TransientSettings& tr = b.transient;
     tr.sample_rate_hz = cfg.real("transient.sample_rate");

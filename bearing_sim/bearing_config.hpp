@@ -88,11 +88,19 @@ struct RingSettings {
 };
 
 /// What `bearing_sim run` does and the frequency range of the modal analyses.
+/// Modal damping ratios reported with the eigen-analysis (modal.hpp, modal_damping()).
+enum class ModalDamping {
+    none,     ///< not computed
+    constant, ///< phi^T C phi / (2 omega) with the contacts' contact.damping dampers
+    dynamic   ///< the same with each contact's C(w) at the mode's own frequency (table impedance section)
+};
+
 struct AnalysisSettings {
     bool statics = true;
     bool modes = true;
     bool sweep = true;
     double max_frequency_hz = 20000.0; ///< modes up to this frequency [Hz]
+    ModalDamping modal_damping = ModalDamping::none;
 };
 
 /// Where the random force of the transient analysis acts.
@@ -168,5 +176,6 @@ BearingConfig parse_bearing_config(const std::string& text, const std::string& s
 
 std::string to_string(ContactModel m);
 std::string to_string(ContactDamping d);
+std::string to_string(ModalDamping d);
 
 } // namespace bearing

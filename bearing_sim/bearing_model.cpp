@@ -4,6 +4,7 @@
 #include "bearing_sim/kinematics.hpp"
 #include "bearing_sim/rigid_ring.hpp"
 #include "common/error.hpp"
+#include "common/moes.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -421,18 +422,35 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
     const auto qd = xdot.head(n_ring_);
     const bool fixed_damping = cfg_.contact.damping == ContactDamping::fixed;
     if (req.dynamic_flags) *req.dynamic_flags = 0;
-    // normal stiffness of a contact at the requested frequency (static when none requested or none known)
-    auto normal_stiffness = [&](const common::ContactLaw& law, const common::ContactResponse& r, double u_s) {
-        if (!(req.dynamic_frequency_hz > 0.0) || !(r.force > 0.0) || !(u_s > 0.0)) return r.stiffness;
+    // frequency response of a contact at the requested frequency (false: none requested or none known,
+    // flagged when one was requested but the law has none here)
+    const bool dynamic = req.dynamic_frequency_hz > 0.0;
+    auto response_at = [&](const common::ContactLaw& law, const common::ContactResponse& r, double u_s,
+                           common::DynamicResponse& d) {
+        if (!dynamic || !(r.force > 0.0) || !(u_s > 0.0)) return false;
         const double a = common::hertz_contact(law.geometry(), r.force).a;
         const double w = 2.0 * std::numbers::pi * req.dynamic_frequency_hz * 2.0 * a / u_s;
-        common::DynamicResponse d;
         if (!law.dynamic_response(r.M, r.L, w, d)) {
             if (req.dynamic_flags) *req.dynamic_flags |= common::contact_flag_impedance_static;
-            return r.stiffness;
+            return false;
         }
         if (req.dynamic_flags) *req.dynamic_flags |= d.flags;
-        return r.stiffness * d.k_ratio;
+        return true;
+    };
+    // normal stiffness at the requested frequency (static when none requested or none known)
+    auto normal_stiffness = [&](bool known, const common::DynamicResponse& d,
+                                const common::ContactResponse& r) {
+        return known ? r.stiffness * d.k_ratio : r.stiffness;
+    };
+    // damping at the requested frequency with dynamic_damping (else, or where C(w) is unknown, c)
+    auto damping_at = [&](bool known, const common::DynamicResponse& d, const common::ContactLaw& law,
+                          const common::ContactResponse& r, double u_s, double c) {
+        if (!dynamic || !req.dynamic_damping || !(r.force > 0.0) || !(u_s > 0.0)) return c;
+        if (!known || !d.has_C) {
+            if (req.dynamic_flags) *req.dynamic_flags |= common::contact_flag_impedance_damping_constant;
+            return c;
+        }
+        return common::damping_dimensional(law.geometry(), r.force, u_s, d.C);
     };
     // ring-ring blocks of the outer contacts, sum_s psi_s^T (K_s psi_s), formed as one product of the
     // stacked 2 x n_ring blocks after the loop (8 rank-2 updates cost several times as much)
@@ -455,7 +473,10 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         const double di_dot = ni.dot(bd);
         const double us_i = sum_velocity(g, omega, alpha_i_[s]);
         const common::ContactResponse ri = law_i_[s]->evaluate(di, di_dot, us_i);
-        const double ci = fixed_damping ? cfg_.contact.fixed_damping : ri.damping;
+        common::DynamicResponse dyn_i;
+        const bool known_i = (req.stiffness || req.damping) && response_at(*law_i_[s], ri, us_i, dyn_i);
+        const double ci = damping_at(known_i, dyn_i, *law_i_[s], ri, us_i,
+                                     fixed_damping ? cfg_.contact.fixed_damping : ri.damping);
 
         // Outer contact: groove centre moves with the raceway displacement at the contact point.
         const Eigen::Vector2d u = psi * q;
@@ -467,7 +488,10 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         const double do_dot = no.dot(bd - ud);
         const double us_o = sum_velocity(g, omega, alpha_o_[s]);
         const common::ContactResponse ro = law_o_[s]->evaluate(dd, do_dot, us_o);
-        const double co = fixed_damping ? cfg_.contact.fixed_damping : ro.damping;
+        common::DynamicResponse dyn_o;
+        const bool known_o = (req.stiffness || req.damping) && response_at(*law_o_[s], ro, us_o, dyn_o);
+        const double co = damping_at(known_o, dyn_o, *law_o_[s], ro, us_o,
+                                     fixed_damping ? cfg_.contact.fixed_damping : ro.damping);
 
         if (req.internal_force) {
             auto& f = *req.internal_force;
@@ -480,12 +504,12 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
             auto& K = *req.stiffness;
             const Eigen::Matrix2d Pi = Eigen::Matrix2d::Identity() - ni * ni.transpose();
             Eigen::Matrix2d Ki =
-                normal_stiffness(*law_i_[s], ri, us_i) * ni * ni.transpose() + (ri.force / li) * Pi;
+                normal_stiffness(known_i, dyn_i, ri) * ni * ni.transpose() + (ri.force / li) * Pi;
             Ki.diagonal().array() += ball_regularisation;
             K.block<2, 2>(j, j) += Ki;
             const Eigen::Matrix2d Po = Eigen::Matrix2d::Identity() - no * no.transpose();
             const Eigen::Matrix2d Ko =
-                normal_stiffness(*law_o_[s], ro, us_o) * no * no.transpose() + (ro.force / lo) * Po;
+                normal_stiffness(known_o, dyn_o, ro) * no * no.transpose() + (ro.force / lo) * Po;
             // G = [I (ball), -psi (ring)]
             const Eigen::Matrix<double, 2, Eigen::Dynamic> Kpsi = Ko * psi;
             K.block<2, 2>(j, j) += Ko;

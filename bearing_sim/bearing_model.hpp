@@ -55,6 +55,10 @@ struct EvalRequest {
     /// the static stiffness (flagged contact_flag_impedance_static in dynamic_flags)
     double dynamic_frequency_hz = 0.0;
     unsigned* dynamic_flags = nullptr; ///< or of the frequency responses' flags (with dynamic_frequency_hz)
+    /// With dynamic_frequency_hz: the contacts' damping in `damping` is c(w) of the contact law's C(w) at
+    /// that frequency (eq 9 inverse), in place of contact.damping; contacts without C(w) keep their damping
+    /// (flagged contact_flag_impedance_damping_constant)
+    bool dynamic_damping = false;
 };
 
 class BearingModel {
@@ -89,7 +93,7 @@ public:
     void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, const EvalRequest& req) const;
 
     /// Internal force f_int(x, xdot) only: the residual path of the time integration (issue 7). No tangent
-    /// assembly, no allocation once f has the right size, the ring stiffness applied as a sparse product
+    /// assembly, no allocation once f has the right size, the ring stiffness applied block by block
     /// and, when enabled, the tabulated contact laws. Equals evaluate()'s internal force to rounding (and
     /// to the interpolants' tolerances) [N].
     void internal_force(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, Eigen::VectorXd& f) const;

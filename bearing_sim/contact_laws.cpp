@@ -35,12 +35,16 @@ std::unique_ptr<common::ContactLaw> make_contact_law(const BearingConfig& cfg,
                     : cfg.contact.damping == ContactDamping::eq11 ? D::eq11
                                                                   : D::none;
         auto source = table_source(cfg.contact.table_path);
-        if (cfg.contact.dynamic_stiffness && !source->impedance())
-            throw common::Error("contact.stiffness = dynamic: the table " + cfg.contact.table_path +
-                                (source->impedance_error().empty()
-                                     ? std::string(" has no impedance section (/impedance; ehl_tables sweep with "
-                                                   "[impedance])")
-                                     : ": " + source->impedance_error()));
+        const bool dynamic_damping = cfg.analysis.modal_damping == ModalDamping::dynamic;
+        if ((cfg.contact.dynamic_stiffness || dynamic_damping) && !source->impedance())
+            throw common::Error(
+                std::string(cfg.contact.dynamic_stiffness ? "contact.stiffness = dynamic"
+                                                          : "analysis.modal_damping = dynamic") +
+                ": the table " + cfg.contact.table_path +
+                (source->impedance_error().empty()
+                     ? std::string(" has no impedance section (/impedance; ehl_tables sweep with "
+                                   "[impedance])")
+                     : ": " + source->impedance_error()));
         return std::make_unique<common::TableContactLaw>(g, cfg.lubricant, std::move(source), d);
     }
     }

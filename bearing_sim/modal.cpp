@@ -175,4 +175,29 @@ std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::Vec
     return modes;
 }
 
+void modal_damping(const BearingModel& model, const Eigen::VectorXd& x, std::vector<BearingMode>& modes,
+                   bool dynamic) {
+    const int n = model.size();
+    const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(n);
+    Eigen::MatrixXd C(n, n);
+    auto damping_at = [&](double f_hz, unsigned* flags) {
+        EvalRequest req{nullptr, nullptr, &C, nullptr};
+        req.dynamic_frequency_hz = f_hz;
+        req.dynamic_flags = flags;
+        req.dynamic_damping = f_hz > 0.0;
+        model.evaluate(x, v0, req);
+    };
+    if (!dynamic) damping_at(0.0, nullptr);
+    for (BearingMode& m : modes) {
+        m.damping_flags = 0;
+        if (!(m.f_hz > 0.0)) {
+            m.zeta = std::numeric_limits<double>::quiet_NaN();
+            continue;
+        }
+        if (dynamic) damping_at(m.f_hz, &m.damping_flags);
+        const double omega = 2.0 * std::numbers::pi * m.f_hz;
+        m.zeta = m.shape.dot(C * m.shape) / (2.0 * omega * m.shape.dot(model.mass() * m.shape));
+    }
+}
+
 } // namespace bearing

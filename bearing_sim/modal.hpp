@@ -7,6 +7,7 @@
 #include "bearing_sim/bearing_model.hpp"
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct BearingMode {
     double stiffness_f_hz = 0.0; ///< frequency at which its contact stiffness was taken: its own, or the mean
                                  ///< of its cluster of nearly equal modes (dynamic_cluster_gap) [Hz]
     unsigned dynamic_flags = 0;  ///< common::ContactFlag bits of the contacts' frequency responses
+    // modal damping (modal_damping())
+    double zeta = std::numeric_limits<double>::quiet_NaN(); ///< damping ratio phi^T C phi / (2 omega) [-]
+    unsigned damping_flags = 0; ///< common::ContactFlag bits of the contacts' C(w) (dynamic damping)
 };
 
 /// Relative frequency gap below which neighbouring modes form one cluster of the dynamic-stiffness solve [-].
@@ -39,6 +43,15 @@ inline constexpr double dynamic_cluster_gap = 0.01;
 /// are solved together at their mean frequency, taking the eigenvectors that project most onto their span.
 std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::VectorXd& x, double f_max_hz,
                                      int max_modes = 1000, bool dynamic_stiffness = false);
+
+/// Modal damping ratio of every mode, zeta = phi^T C phi / (2 omega phi^T M phi), C the contacts' viscous
+/// damping matrix at the equilibrium x (the first-order estimate for light, non-proportional damping; the
+/// transient analysis compares it with the complex eigenvalues). dynamic = false: C of contact.damping;
+/// dynamic = true: each contact's damping c(w) from its law's C(w) at the mode's own frequency (eq 9 at
+/// w = 2 pi f 2a/u_s; EvalRequest::dynamic_damping), contacts without C(w) keeping contact.damping
+/// (flagged in damping_flags). Modes at f = 0 get zeta = NaN.
+void modal_damping(const BearingModel& model, const Eigen::VectorXd& x, std::vector<BearingMode>& modes,
+                   bool dynamic);
 
 /// Label of a mode shape.
 BearingMode label_mode(const BearingModel& model, const Eigen::VectorXd& shape, double f_hz);

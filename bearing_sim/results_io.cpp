@@ -155,6 +155,9 @@ void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingMod
     std::vector<std::string> cols{
         "mode", "f_hz", "label", "harmonic", "ball_energy_fraction", "ring_axial_fraction"};
     if (dynamic) cols.insert(cols.end(), {"f_static_hz", "dynamic_iterations", "dynamic_notes"});
+    const ModalDamping damping = cfg.analysis.modal_damping;
+    if (damping != ModalDamping::none) cols.push_back("zeta");
+    if (damping == ModalDamping::dynamic) cols.push_back("damping_notes");
     common::Table t(cols);
     std::vector<double> f;
     std::string labels;
@@ -170,12 +173,24 @@ void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingMod
             t.add(modes[i].dynamic_iterations > 0 ? modes[i].static_f_hz : modes[i].f_hz)
                 .add(static_cast<double>(modes[i].dynamic_iterations))
                 .add(common::describe_contact_flags(modes[i].dynamic_flags));
+        if (damping != ModalDamping::none) t.add(modes[i].zeta);
+        if (damping == ModalDamping::dynamic) t.add(common::describe_contact_flags(modes[i].damping_flags));
         f.push_back(modes[i].f_hz);
         labels += (i ? "," : "") + modes[i].label;
     }
+    const std::string damping_note =
+        damping == ModalDamping::constant
+            ? "\nzeta: modal damping phi^T C phi / (2 omega) with the contact dampers (contact.damping = " +
+                  to_string(cfg.contact.damping) + ")"
+        : damping == ModalDamping::dynamic
+            ? std::string(
+                  "\nzeta: modal damping phi^T C(f) phi / (2 omega), each contact's C(w) at the mode's own "
+                  "frequency (table impedance section); damping_notes: where that was not possible")
+            : std::string();
     common::write_text_atomic(dir / "modes.csv",
                               t.csv(provenance(cfg, "modes") + "\nring: " + model.ring().description() +
-                                    "\nspeed " + common::format_value(model.speed_rpm()) + " rpm"));
+                                    "\nspeed " + common::format_value(model.speed_rpm()) + " rpm" +
+                                    damping_note));
     check_finite(f, "modes.h5");
     std::vector<double> shapes;
     for (const auto& m : modes)
@@ -197,6 +212,27 @@ void write_modes(const fs::path& dir, const BearingConfig& cfg, const BearingMod
             h.set_attribute("/modes/f_static_hz", "meaning",
                             "frequency of each mode with the static contact stiffness (f_hz: with the "
                             "contacts' dynamic stiffness at the mode's own frequency)");
+        }
+        if (damping != ModalDamping::none) {
+            std::vector<double> z;
+            std::vector<std::int32_t> zf;
+            for (const auto& m : modes) {
+                z.push_back(m.zeta);
+                zf.push_back(static_cast<std::int32_t>(m.damping_flags));
+            }
+            h.write("/modes/zeta", z);
+            h.set_attribute(
+                "/modes/zeta", "meaning",
+                damping == ModalDamping::constant
+                    ? "modal damping ratio phi^T C phi / (2 omega), contact dampers of contact.damping "
+                      "(NaN: mode at 0 Hz)"
+                    : "modal damping ratio phi^T C(f) phi / (2 omega), each contact's C(w) at the "
+                      "mode's frequency from the table's impedance section (NaN: mode at 0 Hz)");
+            if (damping == ModalDamping::dynamic) {
+                h.write("/modes/damping_flags", std::span<const std::int32_t>(zf), {zf.size()});
+                h.set_attribute("/modes/damping_flags", "meaning",
+                                "common::ContactFlag bits of the contacts' C(w) per mode (0: all tabulated)");
+            }
         }
         h.write("/modes/shapes", shapes, {modes.size(), static_cast<std::size_t>(model.size())});
         h.set_attribute("/modes/shapes", "meaning",

@@ -21,6 +21,7 @@ std::string describe_contact_flags(unsigned flags) {
         {contact_flag_damping_gap, "table damping: a failed case bridged"},
         {contact_flag_impedance_w_clamped, "impedance: w above the tabulated range, last node used"},
         {contact_flag_impedance_static, "impedance: not tabulated here, static stiffness used"},
+        {contact_flag_impedance_damping_constant, "impedance: no C(w) here, contact.damping used"},
     };
     std::string out;
     for (const auto& [bit, text] : phrases)

@@ -24,6 +24,8 @@ enum ContactFlag : unsigned {
     contact_flag_damping_gap = 1u << 7,  ///< table damping: a single failed case bridged by its neighbours
     contact_flag_impedance_w_clamped = 1u << 8, ///< impedance: w above the table's last node, its value used
     contact_flag_impedance_static = 1u << 9,    ///< impedance: not tabulated here, the static spring used
+    contact_flag_impedance_damping_constant = 1u
+                                              << 10, ///< impedance: no C(w) here, the contact's damping used
 };
 
 /// One phrase per set bit of a ContactFlag combination, joined by "; " ("" for none).
@@ -44,7 +46,8 @@ struct ContactResponse {
 /// Frequency response of a lubricated contact at its operating state (from a table's impedance section).
 struct DynamicResponse {
     double k_ratio = 1.0; ///< dynamic over static stiffness k(w)/k(0) [-]
-    double C = 0.0;       ///< damping C(w) (eq 8 convention, Hertzian units) [-]
+    double C = 0.0;       ///< damping C(w) (eq 8 convention, Hertzian units) [-]; 0 when !has_C
+    bool has_C = false;   ///< C(w) is tabulated at this state
     unsigned flags = contact_flag_none;
 };
 

@@ -101,7 +101,8 @@ bool TableContactLaw::dynamic_response(double M, double L, double w, DynamicResp
     if (!z || !(M > 0.0) || !z->covers(M, L, g_.kappa)) return false;
     const ImpedanceSample s = z->evaluate(M, L, g_.kappa, w);
     out.k_ratio = s.k_ratio;
-    out.C = s.C; // 0 where C(w) is not tabulated (the bearing model uses k only)
+    out.C = s.C; // 0 where C(w) is not tabulated
+    out.has_C = s.has_C;
     out.flags = s.flags;
     return true;
 }

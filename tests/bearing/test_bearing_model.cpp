@@ -2,11 +2,14 @@
 #include "bearing_sim/bearing_config.hpp"
 #include "bearing_sim/bearing_model.hpp"
 #include "bearing_sim/modal.hpp"
+#include "bearing_sim/modal_damping.hpp"
 #include "bearing_sim/rigid_ring.hpp"
 #include "bearing_sim/statics.hpp"
 #include "common/ehl_fits.hpp"
 #include "common/ehl_table.hpp"
 #include "common/error.hpp"
+#include "common/hertz.hpp"
+#include "common/moes.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -374,5 +377,141 @@ TEST(BearingModel, DynamicContactStiffnessModesAreEigenpairsAtTheirOwnFrequency)
         EXPECT_NE(std::string(e.what()).find("contact.stiffness = dynamic: the table"), std::string::npos)
             << e.what();
         EXPECT_NE(std::string(e.what()).find("no impedance section"), std::string::npos) << e.what();
+    }
+}
+
+namespace {
+/// The shipped table with synthetic damping: /damping/C = C0 on every case, and an impedance section with
+/// k(w) = k(0) and C(w) = C0 (1 + slope w) at w = 0, 1, 2, 4 on every converged case (linear in w, so the
+/// table's linear interpolation in w is exact).
+std::filesystem::path synthetic_damping_table(double C0, double slope, const std::string& name) {
+    common::EhlTable t =
+        common::EhlTable::read(std::string(EHLB_SOURCE_DIR) + "/configs/tables/ehl_default.h5");
+    common::TableDamping d;
+    d.omega = 5.13;
+    d.C.assign(t.size(), C0);
+    d.status.assign(t.size(), 0);
+    d.numerical_error.assign(t.size(), 0.0);
+    d.fit_rms.assign(t.size(), 0.0);
+    t.damping = std::move(d);
+    common::TableImpedance z;
+    z.amplitude = 0.02;
+    z.grid = 65;
+    z.w = {0.0, 1.0, 2.0, 4.0};
+    z.k.assign(t.size() * z.w.size(), 0.0);
+    z.C.assign(t.size() * z.w.size(), 0.0);
+    z.status.assign(t.size() * z.w.size(), -1);
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (t.status[i] == 0)
+            for (std::size_t j = 0; j < z.w.size(); ++j) {
+                z.k[z.index(i, j)] = 1.4;
+                z.C[z.index(i, j)] = C0 * (1.0 + slope * z.w[j]);
+                z.status[z.index(i, j)] = 0;
+            }
+    t.impedance = std::move(z);
+    const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
+    t.write(p);
+    return p;
+}
+} // namespace
+
+TEST(ModalDamping, ConstantDampingMatchesTheComplexEigenvalues) {
+    // phi^T C phi / (2 omega) against the damped system's complex eigenvalues (an independent method): the
+    // 6202 at 6000 rpm with the table's contact damping, every ring mode damped above 1e-3.
+    const BearingConfig c =
+        reference({"operating.shaft_speed=6000", "contact.damping=table", "analysis.modal_damping=constant"});
+    BearingModel model(c, build_outer_ring(c));
+    model.set_speed(6000.0);
+    const StaticResult s = run_static(model);
+    ASSERT_TRUE(s.converged) << s.message;
+    std::vector<BearingMode> modes = solve_modes(model, s.x, 15000.0);
+    modal_damping(model, s.x, modes, false);
+    const int n = model.size();
+    Eigen::MatrixXd K(n, n), C(n, n);
+    model.evaluate(s.x, Eigen::VectorXd::Zero(n), EvalRequest{nullptr, &K, &C, nullptr});
+    const auto cm = complex_modes(model.mass(), C, 0.5 * (K + K.transpose()));
+    const auto match = match_complex_modes(model.mass(), modes, cm);
+    int checked = 0;
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+        const BearingMode& m = modes[i];
+        ASSERT_TRUE(std::isfinite(m.zeta)) << i;
+        EXPECT_GT(m.zeta, 0.0) << i;
+        EXPECT_EQ(m.damping_flags, 0u) << i;
+        if (m.label == "ball" || m.zeta < 1e-3) continue;
+        ASSERT_GE(match[i].index, 0) << i;
+        const double ze = cm[static_cast<std::size_t>(match[i].index)].zeta;
+        EXPECT_NEAR(m.zeta / ze, 1.0, 0.05) << m.label << " " << m.f_hz << " Hz";
+        ++checked;
+    }
+    EXPECT_GE(checked, 5); // axial, radial pair, in-plane n = 2 pair
+}
+
+TEST(ModalDamping, DynamicDampingIsEachContactsCAtTheModeFrequency) {
+    // With C(w) = C0 the dynamic modal damping equals the constant one of a table whose damping is C0
+    // everywhere; with C(w) = C0 (1 + s w) each contact's damper at frequency f is c(C0 (1 + s w)),
+    // w = 2 pi f 2a/u_s, a the contact's Hertzian semi-axis (checked against contact_hertz_geometry), and
+    // every mode's zeta lies between the ratios 1 + s w of its inner and outer contacts.
+    const double C0 = 0.08, slope = 0.1;
+    const auto flat = synthetic_damping_table(C0, 0.0, "ehlb_damping_flat.h5");
+    const auto rising = synthetic_damping_table(C0, slope, "ehlb_damping_rising.h5");
+    auto model_of = [](const std::filesystem::path& p, const std::string& damping) {
+        return reference({"operating.shaft_speed=6000", "contact.table=" + p.string(),
+                          "contact.damping=table", "analysis.modal_damping=" + damping});
+    };
+    const BearingConfig cf = model_of(flat, "dynamic"), cr = model_of(rising, "dynamic");
+    const auto ring = build_outer_ring(cf);
+    BearingModel mf(cf, ring), mr(cr, ring);
+    mf.set_speed(6000.0);
+    mr.set_speed(6000.0);
+    const StaticResult s = run_static(mf);
+    ASSERT_TRUE(s.converged) << s.message;
+    // the same equilibrium and contact points (set_reference) in both models: only the damping differs
+    const StaticResult sr = run_static(mr);
+    ASSERT_TRUE(sr.converged) << sr.message;
+    ASSERT_LE((sr.x - s.x).lpNorm<Eigen::Infinity>(), 1e-12 * s.x.lpNorm<Eigen::Infinity>());
+    std::vector<BearingMode> constant = solve_modes(mf, s.x, 15000.0);
+    std::vector<BearingMode> dyn_flat = constant, dyn_rising = constant;
+    modal_damping(mf, s.x, constant, false);
+    modal_damping(mf, s.x, dyn_flat, true);
+    modal_damping(mr, s.x, dyn_rising, true);
+    // per-contact dampers at one frequency
+    const int n = mr.size();
+    const double f = 9000.0;
+    Eigen::MatrixXd C(n, n);
+    std::vector<BallEval> b0, b1;
+    mr.evaluate(s.x, Eigen::VectorXd::Zero(n), EvalRequest{nullptr, nullptr, &C, &b0});
+    EvalRequest req{nullptr, nullptr, &C, &b1};
+    unsigned flags = 0;
+    req.dynamic_frequency_hz = f;
+    req.dynamic_flags = &flags;
+    req.dynamic_damping = true;
+    mr.evaluate(s.x, Eigen::VectorXd::Zero(n), req);
+    EXPECT_EQ(flags, 0u);
+    double ratio_min = INFINITY, ratio_max = 0.0;
+    for (std::size_t k = 0; k < b1.size(); ++k)
+        for (const bool inner : {true, false}) {
+            const ContactEval& e0 = inner ? b0[k].inner : b0[k].outer;
+            const ContactEval& e1 = inner ? b1[k].inner : b1[k].outer;
+            const common::HertzGeometry g =
+                contact_hertz_geometry(cr.geometry, cr.materials, inner, e1.angle);
+            const double a = common::hertz_contact(g, e1.force).a;
+            const double w = 2.0 * std::numbers::pi * f * 2.0 * a / e1.sum_velocity;
+            EXPECT_NEAR(e0.damping, common::damping_dimensional(g, e0.force, e0.sum_velocity, C0),
+                        0.02 * e0.damping)
+                << k << inner;
+            EXPECT_NEAR(e1.damping / e0.damping, 1.0 + slope * w, 0.02 * slope * w) << k << inner;
+            ratio_min = std::min(ratio_min, 1.0 + slope * w);
+            ratio_max = std::max(ratio_max, 1.0 + slope * w);
+        }
+    EXPECT_GT(ratio_max, 1.02); // the frequency matters at 9 kHz
+    for (std::size_t i = 0; i < constant.size(); ++i) {
+        const BearingMode& m = constant[i];
+        if (!(m.zeta > 1e-6)) continue;
+        EXPECT_NEAR(dyn_flat[i].zeta, m.zeta, 1e-9 * m.zeta) << i;
+        EXPECT_EQ(dyn_flat[i].damping_flags, 0u) << i;
+        // the dampers scale by 1 + s w(f_i) per contact: zeta between the extreme contact ratios at f_i
+        const double lo = 1.0 + (ratio_min - 1.0) * m.f_hz / f, hi = 1.0 + (ratio_max - 1.0) * m.f_hz / f;
+        EXPECT_GE(dyn_rising[i].zeta / m.zeta, lo * (1.0 - 0.02)) << m.label << " " << m.f_hz;
+        EXPECT_LE(dyn_rising[i].zeta / m.zeta, hi * (1.0 + 0.02)) << m.label << " " << m.f_hz;
     }
 }
