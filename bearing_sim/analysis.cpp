@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace bearing {
@@ -151,13 +152,21 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
         x_lub = sl.x;
         means(sl, p.alpha_inner, p.alpha_outer, p.force_inner, p.force_outer);
         p.axial_stiffness = sl.axial_stiffness;
-        const std::vector<BearingMode> ml =
-            solve_modes(lub, sl.x, 1.5 * fmax, 1000, cfg.contact.dynamic_stiffness);
+        std::vector<BearingMode> ml = solve_modes(lub, sl.x, 1.5 * fmax, 1000, cfg.contact.dynamic_stiffness);
+        if (cfg.analysis.modal_damping != ModalDamping::none)
+            modal_damping(lub, sl.x, ml, cfg.analysis.modal_damping == ModalDamping::dynamic);
         const TrackStep tl = track_modes(track_lub, shapes_of(ml, n), frequencies_of(ml), lub.mass());
         track_lub = tl.shapes;
         fill(tl, ml, ring_modes, p.f_lubricated, p.mac_lubricated, p.label_lubricated);
         for (int r : ring_modes)
             p.dynamic_flags.push_back(tl.index[r] >= 0 ? ml[tl.index[r]].dynamic_flags : 0u);
+        if (cfg.analysis.modal_damping != ModalDamping::none)
+            for (int r : ring_modes) {
+                const bool found = tl.index[r] >= 0;
+                p.zeta_lubricated.push_back(found ? ml[tl.index[r]].zeta
+                                                  : std::numeric_limits<double>::quiet_NaN());
+                p.damping_flags.push_back(found ? ml[tl.index[r]].damping_flags : 0u);
+            }
 
         const StaticResult sd = run_static_from(dry, predict(x_dry, p_dry, i));
         p_dry = x_dry;

@@ -48,6 +48,10 @@ struct SweepPoint {
     /// per tracked mode with contact.stiffness = dynamic: common::ContactFlag bits of the contacts' frequency
     /// responses (contact_flag_impedance_static: a contact without impedance data kept its static stiffness)
     std::vector<unsigned> dynamic_flags;
+    /// per tracked mode with analysis.modal_damping != none: modal damping ratio of the lubricated mode (NaN
+    /// where not found) [-], and with = dynamic the ContactFlag bits of its contacts' C(w)
+    std::vector<double> zeta_lubricated;
+    std::vector<unsigned> damping_flags;
     double alpha_inner = 0.0, alpha_outer = 0.0;           ///< mean contact angles, centrifugal on [rad]
     double alpha_inner_nocf = 0.0, alpha_outer_nocf = 0.0; ///< centrifugal off [rad]
     double force_inner = 0.0, force_outer = 0.0;           ///< mean contact forces, centrifugal on [N]

@@ -422,8 +422,8 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
     const auto qd = xdot.head(n_ring_);
     const bool fixed_damping = cfg_.contact.damping == ContactDamping::fixed;
     if (req.dynamic_flags) *req.dynamic_flags = 0;
-    // frequency response of a contact at the requested frequency (false: none requested or none known,
-    // flagged when one was requested but the law has none here)
+    // frequency response of a contact at the requested frequency (false: none requested or none known; with
+    // a stiffness request flagged when the law has none here, the damping flags its own fallback)
     const bool dynamic = req.dynamic_frequency_hz > 0.0;
     auto response_at = [&](const common::ContactLaw& law, const common::ContactResponse& r, double u_s,
                            common::DynamicResponse& d) {
@@ -431,7 +431,7 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         const double a = common::hertz_contact(law.geometry(), r.force).a;
         const double w = 2.0 * std::numbers::pi * req.dynamic_frequency_hz * 2.0 * a / u_s;
         if (!law.dynamic_response(r.M, r.L, w, d)) {
-            if (req.dynamic_flags) *req.dynamic_flags |= common::contact_flag_impedance_static;
+            if (req.dynamic_flags && req.stiffness) *req.dynamic_flags |= common::contact_flag_impedance_static;
             return false;
         }
         if (req.dynamic_flags) *req.dynamic_flags |= d.flags;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <span>
 
@@ -272,11 +273,19 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         cols.push_back("mac_" + c);
     const bool dynamic = cfg.contact.dynamic_stiffness;
     if (dynamic) cols.push_back("dynamic_notes");
+    // modal damping last (after every column of the layout without it)
+    const ModalDamping damping = cfg.analysis.modal_damping;
+    if (damping != ModalDamping::none)
+        for (const auto& c : names)
+            cols.push_back("zeta_" + c);
+    if (damping == ModalDamping::dynamic) cols.push_back("damping_notes");
     common::Table t(cols);
     const std::size_t n = sw.points.size(), m = sw.keys.size();
     std::vector<double> speed, flub(n * m), fdry(n * m), mlub(n * m), mdry(n * m), mld(n * m), ai, ao, ain,
         aon, ad, qi, qo, qin, qon, qd, ka;
-    std::vector<std::int32_t> dflags(n * m, 0);
+    std::vector<std::int32_t> dflags(n * m, 0), zflags(n * m, 0);
+    constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> zeta(n * m, nan_value);
     for (std::size_t i = 0; i < n; ++i) {
         const SweepPoint& p = sw.points[i];
         t.row()
@@ -313,6 +322,18 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
             }
             t.add(common::describe_contact_flags(any));
         }
+        if (damping != ModalDamping::none) {
+            unsigned any = 0;
+            for (std::size_t k = 0; k < m; ++k) {
+                const double z = k < p.zeta_lubricated.size() ? p.zeta_lubricated[k] : nan_value;
+                t.add(z);
+                zeta[i * m + k] = z;
+                const unsigned fl = k < p.damping_flags.size() ? p.damping_flags[k] : 0u;
+                any |= fl;
+                zflags[i * m + k] = static_cast<std::int32_t>(fl);
+            }
+            if (damping == ModalDamping::dynamic) t.add(common::describe_contact_flags(any));
+        }
         speed.push_back(p.speed_rpm);
         ai.push_back(p.alpha_inner);
         ao.push_back(p.alpha_outer);
@@ -326,21 +347,31 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
         qd.push_back(p.force_dry);
         ka.push_back(p.axial_stiffness);
     }
-    common::write_text_atomic(dir / "sweep.csv",
-                              t.csv(provenance(cfg, "sweep") + "\nfrequencies: lubricated (" +
-                                    to_string(cfg.contact.model) +
-                                    ") and dry; each mode of the dry 0 rpm reference followed from speed "
-                                    "to speed by its shape (mass-weighted MAC), named at the reference; "
-                                    "ratio = lubricated/dry; mac = smallest MAC of the lubricated and dry "
-                                    "steps from the previous speed and of the lubricated vs dry shape (< " +
-                                    common::format_value(uncertain_track_mac) +
-                                    ": uncertain track); 0 = mode not found at that speed; angles and "
-                                    "loads are means over the balls" +
-                                    (dynamic ? std::string("; lubricated modes with the contacts' dynamic "
-                                                           "stiffness k(w) at each mode's own frequency "
-                                                           "(contact.stiffness = dynamic), dynamic_notes: "
-                                                           "where that was not possible")
-                                             : std::string())));
+    common::write_text_atomic(
+        dir / "sweep.csv",
+        t.csv(provenance(cfg, "sweep") + "\nfrequencies: lubricated (" + to_string(cfg.contact.model) +
+              ") and dry; each mode of the dry 0 rpm reference followed from speed "
+              "to speed by its shape (mass-weighted MAC), named at the reference; "
+              "ratio = lubricated/dry; mac = smallest MAC of the lubricated and dry "
+              "steps from the previous speed and of the lubricated vs dry shape (< " +
+              common::format_value(uncertain_track_mac) +
+              ": uncertain track); 0 = mode not found at that speed; angles and "
+              "loads are means over the balls" +
+              (dynamic ? std::string("; lubricated modes with the contacts' dynamic "
+                                     "stiffness k(w) at each mode's own frequency "
+                                     "(contact.stiffness = dynamic), dynamic_notes: "
+                                     "where that was not possible")
+                       : std::string()) +
+              (damping == ModalDamping::constant
+                   ? "; zeta_*: modal damping phi^T C phi / (2 omega) of the lubricated "
+                     "mode, contact dampers of contact.damping = " +
+                         to_string(cfg.contact.damping)
+               : damping == ModalDamping::dynamic
+                   ? std::string("; zeta_*: modal damping of the lubricated mode with "
+                                 "each contact's C(w) at the mode's own frequency (table "
+                                 "impedance section), damping_notes: where that was not "
+                                 "possible")
+                   : std::string())));
     for (const std::vector<double>* v :
          std::initializer_list<const std::vector<double>*>{&speed, &flub, &fdry, &mlub, &mdry, &mld, &ai, &ao,
                                                            &ain, &aon, &ad, &qi, &qo, &qin, &qon, &qd, &ka})
@@ -368,6 +399,25 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
                 "per speed and mode (256: w above the table's last node, its value used; 512: a "
                 "contact outside the impedance section kept its static stiffness; 32: a failed case "
                 "bridged); 0 = dynamic throughout, within the tabulated range");
+        }
+        if (damping != ModalDamping::none) {
+            h.write("/modes/zeta_lubricated", std::span<const double>(zeta), {n, m});
+            h.set_attribute("/modes/zeta_lubricated", "keys", keys);
+            h.set_attribute(
+                "/modes/zeta_lubricated", "meaning",
+                damping == ModalDamping::constant
+                    ? "modal damping ratio phi^T C phi / (2 omega) of the lubricated mode, contact "
+                      "dampers of contact.damping (NaN: mode not found)"
+                    : "modal damping ratio of the lubricated mode with each contact's C(w) at the "
+                      "mode's own frequency from the table's impedance section (NaN: not found)");
+            if (damping == ModalDamping::dynamic) {
+                h.write("/modes/damping_flags", std::span<const std::int32_t>(zflags), {n, m});
+                h.set_attribute(
+                    "/modes/damping_flags", "meaning",
+                    "analysis.modal_damping = dynamic: ContactFlag bits of the contacts' C(w) per "
+                    "speed and mode (1024: no C(w), contact.damping used; 256: w above the last "
+                    "node); 0 = C(w) throughout");
+            }
         }
         h.set_attribute("/modes", "note",
                         "columns follow the 'keys' attribute (names at the dry 0 rpm reference); each mode "

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Newcomer's first command: install dependencies, build, and run the main job on the reference
 # 6202 bearing (configs/6202.toml): static equilibrium, eigenfrequencies (Table 1), the speed sweep
-# (Figures 10-12, with plots; Figure 10 also with the contacts' dynamic stiffness) and the rigid-ring
-# contact report. Results go to results/6202/.
+# (Figures 10-12, with plots; Figure 10 also with the contacts' dynamic stiffness), the modal damping vs
+# speed (constant contact dampers and C(w) at each mode's frequency) and the rigid-ring contact report.
+# Results go to results/6202/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
@@ -14,12 +15,19 @@ echo
 # the same speed sweep with each mode at its own frequency and the contacts' dynamic stiffness k(w)
 $sim sweep configs/6202.toml --set contact.stiffness=dynamic --out "$out/dynamic" > "$out/dynamic.log" 2>&1 || {
     cat "$out/dynamic.log"; exit 1; }
+# modal damping vs speed with the table's contact damping: constant dampers and C(w) at each mode's frequency
+for md in constant dynamic; do
+    $sim sweep configs/6202.toml --set contact.damping=table --set analysis.modal_damping=$md \
+        --out "$out/damping/$md" > "$out/damping_$md.log" 2>&1 || { cat "$out/damping_$md.log"; exit 1; }
+done
 echo
 mkdir -p "$out/contact"
 $sim contact configs/6202.toml --out "$out/contact" > "$out/contact/contact_report.txt" 2>&1 || {
     cat "$out/contact/contact_report.txt"; exit 1; }
 /usr/bin/python3 scripts/plot_bearing.py "$out" --dynamic "$out/dynamic"
+/usr/bin/python3 scripts/plot_bearing.py "$out/damping/dynamic" --damping "$out/damping/constant" --out "$out/damping"
 echo
 echo "quickstart: results are in $(pwd)/$out"
 echo "  static.csv/.h5, modes.csv/.h5, sweep.csv/.h5, fig10-12 PNGs, contact/ (rigid-ring contact report),"
-echo "  dynamic/ (the sweep with the contacts' dynamic stiffness, dashed in fig10)"
+echo "  dynamic/ (the sweep with the contacts' dynamic stiffness, dashed in fig10),"
+echo "  damping/ (modal damping vs speed with the table's contact damping: damping/modal_damping.png)"
