@@ -515,3 +515,40 @@ TEST(ModalDamping, DynamicDampingIsEachContactsCAtTheModeFrequency) {
         EXPECT_LE(dyn_rising[i].zeta / m.zeta, hi * (1.0 + 0.02)) << m.label << " " << m.f_hz;
     }
 }
+
+TEST(ModalDamping, SweepReportsTheModesDampingPerTrackedMode) {
+    // The speed sweep's zeta of each tracked ring mode is the modes analysis's at that speed; none at 0 rpm
+    // (u_s = 0: dry contacts, no EHL damping); absent without analysis.modal_damping.
+    const BearingConfig c = reference({"sweep.speed_min=0", "sweep.speed_max=6000", "sweep.points=2",
+                                       "contact.damping=table", "analysis.modal_damping=constant"});
+    const auto ring = build_outer_ring(c);
+    const SweepResult sw = run_speed_sweep(c, ring);
+    ASSERT_EQ(sw.points.size(), 2u);
+    const SweepPoint& p = sw.points[1];
+    ASSERT_EQ(p.zeta_lubricated.size(), sw.keys.size());
+    for (double z : sw.points[0].zeta_lubricated)
+        EXPECT_EQ(z, 0.0);
+    BearingModel model(c, ring);
+    model.set_speed(6000.0);
+    const StaticResult s = run_static(model);
+    ASSERT_TRUE(s.converged) << s.message;
+    std::vector<BearingMode> modes = solve_modes(model, s.x, 1.5 * c.analysis.max_frequency_hz);
+    modal_damping(model, s.x, modes, false);
+    int checked = 0;
+    for (std::size_t k = 0; k < sw.keys.size(); ++k) {
+        ASSERT_TRUE(std::isfinite(p.zeta_lubricated[k])) << sw.keys[k];
+        EXPECT_GT(p.zeta_lubricated[k], 0.0) << sw.keys[k];
+        if (sw.keys[k].rfind("axial", 0) != 0 && sw.keys[k].rfind("radial", 0) != 0) continue;
+        // the mode of the same frequency in the direct analysis
+        for (const BearingMode& m : modes)
+            if (std::fabs(m.f_hz - p.f_lubricated[k]) < 1e-6 * m.f_hz) {
+                EXPECT_NEAR(p.zeta_lubricated[k], m.zeta, 1e-6 * m.zeta) << sw.keys[k];
+                ++checked;
+                break;
+            }
+    }
+    EXPECT_GE(checked, 3); // axial, the radial pair
+    const SweepResult none =
+        run_speed_sweep(reference({"sweep.speed_min=6000", "sweep.speed_max=6000", "sweep.points=1"}), ring);
+    EXPECT_TRUE(none.points[0].zeta_lubricated.empty());
+}
