@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <gtest/gtest.h>
 #include <map>
 #include <numbers>
@@ -290,28 +291,45 @@ TEST(BearingModel, LoadContinuationStopsAtAFailedStep) {
 }
 
 namespace {
-/// The shipped table with a synthetic impedance section on every converged case: k(w)/k(0) = 1 + slope w
-/// at w = 0, 1, 2, 4, C = 0.1.
-std::filesystem::path synthetic_impedance_table(double slope, const std::string& name) {
+/// The shipped table with a synthetic impedance section at w = 0, 1, 2, 4 on every converged case:
+/// k(w) = 1.4 k_ratio(w), C(w) = C_of_w(w); with damping_C > 0 also /damping/C = damping_C on every case.
+std::filesystem::path synthetic_table(const std::string& name, const std::function<double(double)>& k_ratio,
+                                      const std::function<double(double)>& C_of_w, double damping_C = 0.0) {
     common::EhlTable t =
         common::EhlTable::read(std::string(EHLB_SOURCE_DIR) + "/configs/tables/ehl_default.h5");
+    if (damping_C > 0.0) {
+        common::TableDamping d;
+        d.omega = 5.13;
+        d.C.assign(t.size(), damping_C);
+        d.status.assign(t.size(), 0);
+        d.numerical_error.assign(t.size(), 0.0);
+        d.fit_rms.assign(t.size(), 0.0);
+        t.damping = std::move(d);
+    }
     common::TableImpedance z;
     z.amplitude = 0.02;
     z.grid = 65;
     z.w = {0.0, 1.0, 2.0, 4.0};
     z.k.assign(t.size() * z.w.size(), 0.0);
-    z.C.assign(t.size() * z.w.size(), 0.1);
+    z.C.assign(t.size() * z.w.size(), 0.0);
     z.status.assign(t.size() * z.w.size(), -1);
     for (std::size_t i = 0; i < t.size(); ++i)
         if (t.status[i] == 0)
             for (std::size_t j = 0; j < z.w.size(); ++j) {
-                z.k[z.index(i, j)] = 1.4 * (1.0 + slope * z.w[j]);
+                z.k[z.index(i, j)] = 1.4 * k_ratio(z.w[j]);
+                z.C[z.index(i, j)] = C_of_w(z.w[j]);
                 z.status[z.index(i, j)] = 0;
             }
     t.impedance = std::move(z);
     const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
     t.write(p);
     return p;
+}
+
+/// k(w)/k(0) = 1 + slope w, C = 0.1.
+std::filesystem::path synthetic_impedance_table(double slope, const std::string& name) {
+    return synthetic_table(
+        name, [slope](double w) { return 1.0 + slope * w; }, [](double) { return 0.1; });
 }
 } // namespace
 
@@ -381,37 +399,11 @@ TEST(BearingModel, DynamicContactStiffnessModesAreEigenpairsAtTheirOwnFrequency)
 }
 
 namespace {
-/// The shipped table with synthetic damping: /damping/C = C0 on every case, and an impedance section with
-/// k(w) = k(0) and C(w) = C0 (1 + slope w) at w = 0, 1, 2, 4 on every converged case (linear in w, so the
-/// table's linear interpolation in w is exact).
+/// The shipped table with /damping/C = C0 on every case and C(w) = C0 (1 + slope w), k(w) = k(0) (linear in
+/// w, so the table's linear interpolation in w is exact).
 std::filesystem::path synthetic_damping_table(double C0, double slope, const std::string& name) {
-    common::EhlTable t =
-        common::EhlTable::read(std::string(EHLB_SOURCE_DIR) + "/configs/tables/ehl_default.h5");
-    common::TableDamping d;
-    d.omega = 5.13;
-    d.C.assign(t.size(), C0);
-    d.status.assign(t.size(), 0);
-    d.numerical_error.assign(t.size(), 0.0);
-    d.fit_rms.assign(t.size(), 0.0);
-    t.damping = std::move(d);
-    common::TableImpedance z;
-    z.amplitude = 0.02;
-    z.grid = 65;
-    z.w = {0.0, 1.0, 2.0, 4.0};
-    z.k.assign(t.size() * z.w.size(), 0.0);
-    z.C.assign(t.size() * z.w.size(), 0.0);
-    z.status.assign(t.size() * z.w.size(), -1);
-    for (std::size_t i = 0; i < t.size(); ++i)
-        if (t.status[i] == 0)
-            for (std::size_t j = 0; j < z.w.size(); ++j) {
-                z.k[z.index(i, j)] = 1.4;
-                z.C[z.index(i, j)] = C0 * (1.0 + slope * z.w[j]);
-                z.status[z.index(i, j)] = 0;
-            }
-    t.impedance = std::move(z);
-    const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
-    t.write(p);
-    return p;
+    return synthetic_table(
+        name, [](double) { return 1.0; }, [C0, slope](double w) { return C0 * (1.0 + slope * w); }, C0);
 }
 } // namespace
 
