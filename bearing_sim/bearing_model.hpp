@@ -95,7 +95,8 @@ public:
     /// Internal force f_int(x, xdot) only: the residual path of the time integration (issue 7). No tangent
     /// assembly, no allocation once f has the right size, the ring stiffness applied block by block
     /// and, when enabled, the tabulated contact laws. Equals evaluate()'s internal force to rounding (and
-    /// to the interpolants' tolerances) [N].
+    /// to the interpolants' tolerances) [N]. Uses the model's scratch buffers: not for concurrent calls on
+    /// one model.
     void internal_force(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, Eigen::VectorXd& f) const;
     /// Approaches delta [m] of the inner and outer contact of every ball at x, with the cancellation-free
     /// geometry of internal_force() (diagnostics of the time integration: approach changes, energy).
