@@ -544,3 +544,39 @@ TEST(ModalDamping, SweepReportsTheModesDampingPerTrackedMode) {
         run_speed_sweep(reference({"sweep.speed_min=6000", "sweep.speed_max=6000", "sweep.points=1"}), ring);
     EXPECT_TRUE(none.points[0].zeta_lubricated.empty());
 }
+
+TEST(ModalDamping, TableTwoDampingFollowsTheContactApproaches) {
+    // Why Table 2's tilting and out-of-plane flexural modes are almost undamped by normal contact dampers
+    // (README, Table 2), mode by mode: per unit modal amplitude (mass-normalised shape) their contacts'
+    // approaches change 360 and 8 times less than in the axial mode (neither the balls nor the raceway move
+    // along the contact normals), and zeta = c sum_j (d delta_j)^2 / (2 omega) with the approach changes
+    // from the contact geometry (central differences of contact_approaches) equals the modal projection of
+    // the damping matrix. Table 2 setting: 100 N axial, 0 rpm, c = 100 N s/m per contact.
+    const double c_contact = 100.0;
+    const BearingConfig c = reference({"operating.axial_load=100", "contact.damping=fixed",
+                                       "contact.damping_value=100", "analysis.modal_damping=constant"});
+    BearingModel model(c, build_outer_ring(c));
+    const StaticResult s = run_static(model);
+    ASSERT_TRUE(s.converged) << s.message;
+    std::vector<BearingMode> modes = solve_modes(model, s.x, 15000.0);
+    modal_damping(model, s.x, modes, false);
+    std::map<std::string, double> approach; // rms approach change over the 2 Z contacts [m/sqrt(kg)]
+    for (const BearingMode& m : modes) {
+        if (m.label == "ball" || approach.count(m.label)) continue;
+        const double h = 1e-9 / m.shape.lpNorm<Eigen::Infinity>();
+        Eigen::VectorXd ip, op, im, om;
+        model.contact_approaches(s.x + h * m.shape, ip, op);
+        model.contact_approaches(s.x - h * m.shape, im, om);
+        const double sum2 = ((ip - im).squaredNorm() + (op - om).squaredNorm()) / (4.0 * h * h);
+        approach[m.label] = std::sqrt(sum2 / (2.0 * model.balls()));
+        const double zeta = c_contact * sum2 / (2.0 * 2.0 * std::numbers::pi * m.f_hz);
+        EXPECT_NEAR(m.zeta, zeta, 0.01 * zeta + 1e-9) << m.label;
+    }
+    for (const char* l : {"tilting", "axial", "radial", "flexural out-of-plane", "flexural in-plane"})
+        ASSERT_TRUE(approach.count(l)) << l;
+    const double axial = approach["axial"];
+    EXPECT_LT(approach["tilting"], 0.01 * axial);
+    EXPECT_LT(approach["flexural out-of-plane"], 0.2 * axial);
+    EXPECT_GT(approach["radial"], 2.0 * axial);
+    EXPECT_GT(approach["flexural in-plane"], 2.0 * axial);
+}
