@@ -60,3 +60,8 @@ ehlb_add_script_test(Scripts.ValidateReportFailedSolves
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_report_test.sh ${CMAKE_CURRENT_BINARY_DIR}/validate_report
   LABELS unit
   TIMEOUT 60)
+# scripts/refit_damping.py recovers a known C from a synthetic spring-damper history with both springs.
+ehlb_add_script_test(Scripts.RefitDampingRecoversC
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refit_damping_test.sh ${CMAKE_CURRENT_BINARY_DIR}/refit_damping
+  LABELS unit
+  TIMEOUT 120)
