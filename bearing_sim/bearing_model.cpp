@@ -84,8 +84,8 @@ void BearingModel::update_maps() {
 }
 
 void BearingModel::compact_maps() {
-    // Pattern: the union of the nonzero entries seen so far (first from a few generic angles), extended
-    // whenever a map has a nonzero outside it, so the compact maps are always exact.
+    // Pattern: the union of the nonzero entries seen at a few generic angles; if a map has a nonzero outside
+    // it, all ring coordinates are used from then on, so the compact maps are always exact.
     if (map_cols_r_.empty() && map_cols_z_.empty()) {
         std::vector<char> used_r(n_ring_, 0), used_z(n_ring_, 0);
         Eigen::Matrix<double, 2, Eigen::Dynamic> probe(2, n_ring_);
@@ -431,16 +431,18 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         const double a = common::hertz_contact(law.geometry(), r.force).a;
         const double w = 2.0 * std::numbers::pi * req.dynamic_frequency_hz * 2.0 * a / u_s;
         if (!law.dynamic_response(r.M, r.L, w, d)) {
-            if (req.dynamic_flags && req.stiffness) *req.dynamic_flags |= common::contact_flag_impedance_static;
+            if (req.dynamic_flags && req.stiffness)
+                *req.dynamic_flags |= common::contact_flag_impedance_static;
             return false;
         }
-        if (req.dynamic_flags) *req.dynamic_flags |= d.flags;
         return true;
     };
-    // normal stiffness at the requested frequency (static when none requested or none known)
+    // normal stiffness at the requested frequency (static when none requested or none known; k(w) flags)
     auto normal_stiffness = [&](bool known, const common::DynamicResponse& d,
                                 const common::ContactResponse& r) {
-        return known ? r.stiffness * d.k_ratio : r.stiffness;
+        if (!known) return r.stiffness;
+        if (req.dynamic_flags) *req.dynamic_flags |= d.flags;
+        return r.stiffness * d.k_ratio;
     };
     // damping at the requested frequency with dynamic_damping (else, or where C(w) is unknown, c)
     auto damping_at = [&](bool known, const common::DynamicResponse& d, const common::ContactLaw& law,
@@ -450,6 +452,7 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
             if (req.dynamic_flags) *req.dynamic_flags |= common::contact_flag_impedance_damping_constant;
             return c;
         }
+        if (req.dynamic_flags) *req.dynamic_flags |= d.C_flags;
         return common::damping_dimensional(law.geometry(), r.force, u_s, d.C);
     };
     // ring-ring blocks of the outer contacts, sum_s psi_s^T (K_s psi_s), formed as one product of the
@@ -474,7 +477,8 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         const double us_i = sum_velocity(g, omega, alpha_i_[s]);
         const common::ContactResponse ri = law_i_[s]->evaluate(di, di_dot, us_i);
         common::DynamicResponse dyn_i;
-        const bool known_i = (req.stiffness || req.damping) && response_at(*law_i_[s], ri, us_i, dyn_i);
+        const bool known_i =
+            (req.stiffness || req.dynamic_damping) && response_at(*law_i_[s], ri, us_i, dyn_i);
         const double ci = damping_at(known_i, dyn_i, *law_i_[s], ri, us_i,
                                      fixed_damping ? cfg_.contact.fixed_damping : ri.damping);
 
@@ -489,7 +493,8 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         const double us_o = sum_velocity(g, omega, alpha_o_[s]);
         const common::ContactResponse ro = law_o_[s]->evaluate(dd, do_dot, us_o);
         common::DynamicResponse dyn_o;
-        const bool known_o = (req.stiffness || req.damping) && response_at(*law_o_[s], ro, us_o, dyn_o);
+        const bool known_o =
+            (req.stiffness || req.dynamic_damping) && response_at(*law_o_[s], ro, us_o, dyn_o);
         const double co = damping_at(known_o, dyn_o, *law_o_[s], ro, us_o,
                                      fixed_damping ? cfg_.contact.fixed_damping : ro.damping);
 

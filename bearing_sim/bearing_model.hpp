@@ -55,9 +55,10 @@ struct EvalRequest {
     /// the static stiffness (flagged contact_flag_impedance_static in dynamic_flags)
     double dynamic_frequency_hz = 0.0;
     unsigned* dynamic_flags = nullptr; ///< or of the frequency responses' flags (with dynamic_frequency_hz)
-    /// With dynamic_frequency_hz: the contacts' damping in `damping` is c(w) of the contact law's C(w) at
-    /// that frequency (eq 9 inverse), in place of contact.damping; contacts without C(w) keep their damping
-    /// (flagged contact_flag_impedance_damping_constant)
+    /// With dynamic_frequency_hz: every contact damper (in `damping`, and in `internal_force` and `balls`) is
+    /// c(w) of the contact law's C(w) at that frequency (eq 9 inverse), in place of contact.damping; loaded
+    /// lubricated contacts without C(w) keep their damper (flagged contact_flag_impedance_damping_constant),
+    /// dry or unloaded ones (u_s = 0 or no force) keep theirs unflagged; dynamic_flags gets the C(w) flags
     bool dynamic_damping = false;
 };
 

@@ -364,13 +364,13 @@ void write_sweep(const fs::path& dir, const BearingConfig& cfg, const SweepResul
                        : std::string()) +
               (damping == ModalDamping::constant
                    ? "; zeta_*: modal damping phi^T C phi / (2 omega) of the lubricated "
-                     "mode, contact dampers of contact.damping = " +
+                     "mode (NaN: not found), contact dampers of contact.damping = " +
                          to_string(cfg.contact.damping)
                : damping == ModalDamping::dynamic
                    ? std::string("; zeta_*: modal damping of the lubricated mode with "
                                  "each contact's C(w) at the mode's own frequency (table "
-                                 "impedance section), damping_notes: where that was not "
-                                 "possible")
+                                 "impedance section; NaN: not found), damping_notes: where "
+                                 "that was not possible")
                    : std::string())));
     for (const std::vector<double>* v :
          std::initializer_list<const std::vector<double>*>{&speed, &flub, &fdry, &mlub, &mdry, &mld, &ai, &ao,

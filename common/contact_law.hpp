@@ -45,10 +45,11 @@ struct ContactResponse {
 
 /// Frequency response of a lubricated contact at its operating state (from a table's impedance section).
 struct DynamicResponse {
-    double k_ratio = 1.0; ///< dynamic over static stiffness k(w)/k(0) [-]
-    double C = 0.0;       ///< damping C(w) (eq 8 convention, Hertzian units) [-]; 0 when !has_C
-    bool has_C = false;   ///< C(w) is tabulated at this state
-    unsigned flags = contact_flag_none;
+    double k_ratio = 1.0;               ///< dynamic over static stiffness k(w)/k(0) [-]
+    double C = 0.0;                     ///< damping C(w) (eq 8 convention, Hertzian units) [-]; 0 when !has_C
+    bool has_C = false;                 ///< C(w) is tabulated at this state
+    unsigned flags = contact_flag_none; ///< ContactFlag bits of k(w)/k(0)
+    unsigned C_flags = contact_flag_none; ///< ContactFlag bits of C(w) (when has_C)
 };
 
 /// A contact law of one contact (geometry and materials fixed at construction).

@@ -103,6 +103,7 @@ bool TableContactLaw::dynamic_response(double M, double L, double w, DynamicResp
     out.k_ratio = s.k_ratio;
     out.C = s.C; // 0 where C(w) is not tabulated
     out.has_C = s.has_C;
+    out.C_flags = s.C_flags;
     out.flags = s.flags;
     return true;
 }

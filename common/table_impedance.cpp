@@ -76,6 +76,7 @@ ImpedanceSample ImpedanceField::evaluate(double M, double L, double kappa, doubl
         }
         const TableSample s = C_[j].evaluate(M, L, kappa);
         if (s.flags & (contact_flag_M_below_fit | contact_flag_M_above_fit)) has_C = false;
+        out.C_flags |= s.flags;
         return s.value;
     };
     const std::size_t last = w_.size() - 1;
@@ -84,7 +85,11 @@ ImpedanceSample ImpedanceField::evaluate(double M, double L, double kappa, doubl
         out.C = C_at(last);
         out.has_C = has_C;
         if (!has_C) out.C = 0.0;
-        if (w > w_[last]) out.flags |= contact_flag_impedance_w_clamped;
+        if (w > w_[last]) {
+            out.flags |= contact_flag_impedance_w_clamped;
+            out.C_flags |= contact_flag_impedance_w_clamped;
+        }
+        if (!has_C) out.C_flags = 0;
         return out;
     }
     const std::size_t j =
@@ -93,7 +98,10 @@ ImpedanceSample ImpedanceField::evaluate(double M, double L, double kappa, doubl
     out.k_ratio = (1.0 - s) * ratio_at(j) + s * ratio_at(j + 1);
     out.C = (1.0 - s) * C_at(j) + s * C_at(j + 1);
     out.has_C = has_C;
-    if (!has_C) out.C = 0.0;
+    if (!has_C) {
+        out.C = 0.0;
+        out.C_flags = 0;
+    }
     return out;
 }
 

@@ -20,7 +20,8 @@ struct ImpedanceSample {
     double k_ratio = 1.0; ///< k(w)/k(0): dynamic over static stiffness [-]
     double C = 0.0;       ///< damping C(w) (eq 8 convention, Hertzian units) [-]; 0 when !has_C
     bool has_C = false;   ///< C(w) is tabulated here
-    unsigned flags = 0;   ///< common::ContactFlag bits
+    unsigned flags = 0;   ///< common::ContactFlag bits of k(w)/k(0)
+    unsigned C_flags = 0; ///< common::ContactFlag bits of C(w) (when has_C)
 };
 
 class ImpedanceField {

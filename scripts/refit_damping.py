@@ -51,6 +51,8 @@ def make_spring(delta_inf, M):
             u -= step
             if abs(step) < 1e-14:
                 break
+        else:
+            raise ValueError(f"spring: Newton for I(Delta = {D:.6g}) at M = {M:g} did not converge")
         I = math.exp(u)
         d, dd = delta_inf(I * M)
         return I, I / ((dd + (2.0 / 3.0) * d) * I ** (2.0 / 3.0))
@@ -85,11 +87,17 @@ def simulate(force, omega, C, T, D0, V0):
 
 def fit(force, omega, T, D, V0):
     rms = lambda C: float(np.sqrt(np.mean((simulate(force, omega, C, T, D[0], V0) - D) ** 2)))
-    lo, hi = 0.0, 0.05
-    # coarse scan, then golden section around the best point
-    Cs = np.linspace(lo, hi, 26)
-    e = [rms(C) for C in Cs]
-    i = int(np.argmin(e))
+    # coarse scan (widened while the best point is its upper end), then golden section around the best point
+    hi = 0.05
+    while True:
+        Cs = np.linspace(0.0, hi, 26)
+        e = [rms(C) for C in Cs]
+        i = int(np.argmin(e))
+        if i < len(Cs) - 1:
+            break
+        if hi > 1e3:
+            raise ValueError("fit: the rms still falls at C = 1000")
+        hi *= 4.0
     a, b = Cs[max(i - 1, 0)], Cs[min(i + 1, len(Cs) - 1)]
     g = (math.sqrt(5.0) - 1.0) / 2.0
     c, d = b - g * (b - a), a + g * (b - a)
@@ -122,6 +130,9 @@ def main():
         for k in ("history/T", "history/delta", "history/velocity", "spring/M", "spring/delta_inf"):
             if k not in f:
                 sys.exit(f"refit_damping: {a.run} has no /{k} (not an ehl_tables transient --out file?)")
+        for k in ("M", "L", "kappa", "omega", "C"):
+            if k not in f.attrs:
+                sys.exit(f"refit_damping: {a.run} has no root attribute {k} (not an ehl_tables transient --out file?)")
         T = f["history/T"][()]
         D = f["history/delta"][()]
         V0 = float(f["history/velocity"][0])
@@ -157,7 +168,10 @@ def main():
     rows = []
     for name, force, eq in forces:
         k = force(eq)[1]
-        C, e = fit(force, omega, T, D, V0)
+        try:
+            C, e = fit(force, omega, T, D, V0)
+        except ValueError as err:
+            sys.exit(f"refit_damping: spring {name}: {err}")
         rows.append((name, C, e, eq, k, omega * math.sqrt(k)))
         print(f"spring {name}: C = {C:.6g}, fit rms = {e:.4g}, equilibrium Delta = {eq:.6f}, "
               f"dI/dDelta = {k:.5f}, model w = {omega * math.sqrt(k):.5f}")

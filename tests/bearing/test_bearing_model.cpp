@@ -504,6 +504,9 @@ TEST(ModalDamping, DynamicDampingIsEachContactsCAtTheModeFrequency) {
         // the dampers scale by 1 + s w(f_i) per contact: zeta between the extreme contact ratios at f_i
         const double lo = 1.0 + (ratio_min - 1.0) * m.f_hz / f, hi = 1.0 + (ratio_max - 1.0) * m.f_hz / f;
         EXPECT_GE(dyn_rising[i].zeta / m.zeta, lo * (1.0 - 0.02)) << m.label << " " << m.f_hz;
+        if (m.label == "axial") { // the frequency matters: at least 2 % more damping
+            EXPECT_GT(dyn_rising[i].zeta / m.zeta - 1.0, 0.02) << m.f_hz;
+        }
         EXPECT_LE(dyn_rising[i].zeta / m.zeta, hi * (1.0 + 0.02)) << m.label << " " << m.f_hz;
     }
 }
@@ -518,6 +521,7 @@ TEST(ModalDamping, SweepReportsTheModesDampingPerTrackedMode) {
     ASSERT_EQ(sw.points.size(), 2u);
     const SweepPoint& p = sw.points[1];
     ASSERT_EQ(p.zeta_lubricated.size(), sw.keys.size());
+    ASSERT_EQ(sw.points[0].zeta_lubricated.size(), sw.keys.size());
     for (double z : sw.points[0].zeta_lubricated)
         EXPECT_EQ(z, 0.0);
     BearingModel model(c, ring);

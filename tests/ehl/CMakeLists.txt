@@ -60,8 +60,9 @@ ehlb_add_script_test(Scripts.ValidateReportFailedSolves
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_report_test.sh ${CMAKE_CURRENT_BINARY_DIR}/validate_report
   LABELS unit
   TIMEOUT 60)
-# scripts/refit_damping.py recovers a known C from a synthetic spring-damper history with both springs.
+# scripts/refit_damping.py reproduces the C++ fit of a short real run and recovers a known C from a synthetic
+# spring-damper history with both springs.
 ehlb_add_script_test(Scripts.RefitDampingRecoversC
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refit_damping_test.sh ${CMAKE_CURRENT_BINARY_DIR}/refit_damping
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refit_damping_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/refit_damping
   LABELS unit
   TIMEOUT 120)

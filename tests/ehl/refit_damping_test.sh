@@ -1,16 +1,31 @@
 #!/usr/bin/env bash
-# scripts/refit_damping.py on a synthetic transient file (CTest label unit, ~20 s): the Delta(T) history is the
+# scripts/refit_damping.py (CTest label unit, ~25 s). 1. Against the C++ fit: a short real run (ehl_tables
+# transient, 65^2, M = 200, L = 10, Omega = 2.5, T = 4): the script's independent Newmark + Newton model and least
+# squares with the run's own spring must reproduce the run's C to 1e-4 relative. 2. A synthetic transient file: the
+# Delta(T) history is the
 # spring-damper model eq 8 with the paper's eq 6 spring and a known C (made by the script's own Newmark model,
 # at the run's time levels), the file's "solver" spring samples are eq 6 values at loads around M. Both refits
 # must recover C (eq6: to 1e-5 relative; solver: its cubic in ln M stands in for eq 6, to 1e-3), the spring
 # equilibria must be eq 6's Delta_inf(M), and a file without the histories must be refused with a message.
-# usage: refit_damping_test.sh <workdir>
+# usage: refit_damping_test.sh <ehl_tables> <workdir>
 set -euo pipefail
-work="$1"
+exe="$1"
+work="$2"
 here="$(cd "$(dirname "$0")" && pwd)"
 PY=/usr/bin/python3
 rm -rf "$work"
 mkdir -p "$work"
+"$exe" transient --M 200 --L 10 --kappa 1 --omega 2.5 --grid 65 --t-end 4 --out "$work/cxx.h5" > /dev/null
+"$PY" "$here/../../scripts/refit_damping.py" "$work/cxx.h5" --csv "$work/cxx.csv"
+"$PY" - "$work" <<'PY'
+import csv, sys, h5py
+w = sys.argv[1]
+rows = {r["spring"]: r for r in csv.DictReader(open(f"{w}/cxx.csv"))}
+C_cxx = float(h5py.File(f"{w}/cxx.h5", "r").attrs["C"])
+C_py = float(rows["solver"]["C"])
+assert C_cxx > 0 and abs(C_py / C_cxx - 1) < 1e-4, (C_py, C_cxx)
+print(f"refit_damping_test: C of the C++ fit {C_cxx:.8g}, of the script {C_py:.8g}")
+PY
 "$PY" - "$work" "$here/../../scripts" <<'PY'
 import sys
 sys.path.insert(0, sys.argv[2])
