@@ -92,18 +92,11 @@ with h5py.File(path, "r+") as f:
     f["/stiffness/failures"].attrs["meaning"] = meaning
 PY
 expect_error "an edited, unsealed table" "seal" "$exe" info "$work/failed.h5"
-/usr/bin/python3 - "$work/failed.h5" <<'PY'
+/usr/bin/python3 - "$work/failed.h5" "$here/../bad_inputs/tables" <<'PY'
 import sys
-path, block = sys.argv[1], 512  # the seal of common/table_seal.cpp (tests/bad_inputs/tables/make_tables.py)
-with open(path, "rb") as f:
-    f.seek(block)
-    rest = f.read()
-h = 14695981039346656037
-for b in rest:
-    h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
-text = f"EHLB-TABLE-SEAL 1\nbytes {len(rest) + block}\nfnv1a64 {h:016x}\n".encode()
-with open(path, "r+b") as f:
-    f.write(text + b"\0" * (block - len(text)))
+sys.path.insert(0, sys.argv[2])
+from make_tables import seal  # the seal of common/table_seal.cpp
+seal(sys.argv[1])
 PY
 
 # compare <table> <reference> <python condition per job...>: see the heredoc

@@ -8,7 +8,7 @@ foreign.h5       an HDF5 file that is not a contact table (sealed, so the format
 not_hdf5.h5      a text file with an .h5 name
 
 Table files carry the integrity seal of common/table_schema.hpp (a 512-byte HDF5 user block with the
-FNV-1a hash of the rest of the file); seal() writes it the way common/table_seal.cpp does.
+FNV-1a hash of the rest of the file); seal() writes it the way common/table_seal.cpp does (tests import it).
 """
 import os
 import shutil
@@ -67,15 +67,20 @@ def table(path, version):
     seal(path)
 
 
-table(os.path.join(here, "small_range.h5"), 1)
-table(os.path.join(here, "wrong_version.h5"), 99)
-shutil.copy(os.path.join(here, "small_range.h5"), os.path.join(here, "truncated.h5"))
-size = os.path.getsize(os.path.join(here, "truncated.h5"))
-with open(os.path.join(here, "truncated.h5"), "r+b") as f:
-    f.truncate(int(size * 0.4))
-with h5py.File(os.path.join(here, "foreign.h5"), "w", userblock_size=SEAL_BLOCK) as f:
-    f["/data"] = np.arange(10.0)
-seal(os.path.join(here, "foreign.h5"))
-with open(os.path.join(here, "not_hdf5.h5"), "w") as f:
-    f.write("this is a text file, not an HDF5 table\n")
-print("tables written in", here)
+def main():
+    table(os.path.join(here, "small_range.h5"), 1)
+    table(os.path.join(here, "wrong_version.h5"), 99)
+    shutil.copy(os.path.join(here, "small_range.h5"), os.path.join(here, "truncated.h5"))
+    size = os.path.getsize(os.path.join(here, "truncated.h5"))
+    with open(os.path.join(here, "truncated.h5"), "r+b") as f:
+        f.truncate(int(size * 0.4))
+    with h5py.File(os.path.join(here, "foreign.h5"), "w", userblock_size=SEAL_BLOCK) as f:
+        f["/data"] = np.arange(10.0)
+    seal(os.path.join(here, "foreign.h5"))
+    with open(os.path.join(here, "not_hdf5.h5"), "w") as f:
+        f.write("this is a text file, not an HDF5 table\n")
+    print("tables written in", here)
+
+
+if __name__ == "__main__":
+    main()
