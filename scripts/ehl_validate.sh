@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Validation of the steady EHL solver (issue 3) at the paper's grid (257^2 by default).
-#   scripts/ehl_validate.sh [all|grid|nijenbanning|fits|closure|figure3|sweep] ...
+#   scripts/ehl_validate.sh [all|grid|nijenbanning|fits|closure|figure3|sweep|inlet] ...
+# (inlet is not part of all: the scan of the inlet extent X_in behind the kappa = 0.05 fit deviation,
+#  270 solves at GRID, about 10 min at 257^2 with JOBS=2; run it by name)
 # Environment: EHL_TABLES (path of the ehl_tables binary), GRID (default 257), SWEEP_GRID (default 129),
 #              OUT (default results/ehl_validation), JOBS (parallel solves, default 1).
 # Writes one JSON object per solve (ehl_tables solve --json) to $OUT/<section>.jsonl and the Markdown report
@@ -28,6 +30,7 @@ run_cases() {
 }
 
 want() { for s in "${sections[@]}"; do [ "$s" = all ] || [ "$s" = "$1" ] && return 0; done; return 1; }
+want_named() { for s in "${sections[@]}"; do [ "$s" = "$1" ] && return 0; done; return 1; }
 
 if want grid; then
   for n in 65 129 257 513; do echo "--M 200 --L 10 --kappa 1 --grid $n"; done | JOBS=1 run_cases grid
@@ -54,6 +57,14 @@ fi
 if want figure3; then
   "$EHL_TABLES" solve --M 250 --L 10 --kappa 0.05 --grid "$GRID" --out "$OUT/figure3.h5" --json > "$OUT/figure3.json"
   "$PY" "$here/ehl_plot_case.py" "$OUT/figure3.h5" "$OUT/figure3.png"
+fi
+if want_named inlet; then
+  # Delta_inf against the inlet extent at fixed x_out, y_half (the rule's) for the fitted kappa = 0.22, 0.05:
+  # the report finds the X_in at which Delta_inf equals the fit (eqs 23-26), i.e. the inlet the fit implies
+  for k in 0.22 0.05; do for M in 50 100 200 500 1000; do for L in 0 5 10; do
+    for x in "" "--x-in -2.5" "--x-in -3" "--x-in -3.5" "--x-in -4" "--x-in -5" "--x-in -6" "--x-in -8" "--x-in -12"; do
+      echo "--M $M --L $L --kappa $k --grid $GRID $x"; done
+  done; done; done | run_cases inlet
 fi
 if want sweep; then
   for k in 1 0.22 0.1 0.05; do for L in 0 1 2.5 5 10 25; do for M in 5 10 20 50 100 200 500 1000 2000 5000; do

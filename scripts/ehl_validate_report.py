@@ -13,7 +13,7 @@ import json
 import math
 import os
 
-SECTIONS = ("grid", "nijenbanning", "fits", "closure", "domain", "sweep")
+SECTIONS = ("grid", "nijenbanning", "fits", "closure", "domain", "inlet", "sweep")
 
 # `ehl_tables solve` flags of failed_args that are read back into a row (flag -> key, type)
 FLAGS = {"--M": ("M", float), "--L": ("L", float), "--kappa": ("kappa", float), "--grid": ("grid", int),
@@ -149,6 +149,56 @@ def table(header, rows):
     return "\n".join(out)
 
 
+# inlets X_in scanned by `ehl_validate.sh inlet` (the default-rule solve is the extra one per case)
+FIXED_INLETS = (-2.5, -3.0, -3.5, -4.0, -5.0, -6.0, -8.0, -12.0)
+
+
+def fit_inlet(pairs, fit):
+    """X_in at which Delta_inf equals the fit, by linear interpolation between the scanned inlets
+    (pairs of (x_in, Delta_inf) of converged solves); several crossings are all returned, none -> []."""
+    pts = sorted(pairs, reverse=True)  # from the shortest inlet (x_in nearest 0) outwards
+    out = []
+    for (x0, d0), (x1, d1) in zip(pts, pts[1:]):
+        e0, e1 = d0 - fit, d1 - fit
+        if e0 == 0.0:
+            out.append(x0)
+        elif e0 * e1 < 0.0:
+            out.append(x0 + (x1 - x0) * e0 / (e0 - e1))
+    if pts and pts[-1][1] == fit:
+        out.append(pts[-1][0])
+    return out
+
+
+def print_inlet(rows):
+    """Delta_inf against the inlet extent, and the inlet at which it meets the fit (eqs 5-6, 23-26)."""
+    keys = sorted({(r["kappa"], r["M"], r["L"]) for r in rows}, key=lambda t: (-t[0], t[1], t[2]))
+    print("## Inlet scan: Delta_inf - fit against the inlet X_in (x_out, y_half of the rule)\n")
+    print("`fit inlet` = the X_in at which Delta_inf equals eqs 5-6 / 23-26 (linear interpolation between the "
+          "scanned inlets; `none` = no crossing in the scanned range); `default` = the rule's X_in and its "
+          "deviation.\n")
+    table_rows = []
+    for kk in keys:
+        sel = [r for r in rows if (r["kappa"], r["M"], r["L"]) == kk]
+        fit = delta_fit(kk[1], kk[2], kk[0])
+        by_x = {}
+        for r in sel:
+            by_x.setdefault(round(r["domain"]["x_in"], 6), []).append(r)
+        pairs = [(x, rs[0]["delta_inf"]) for x, rs in by_x.items() if rs[0].get("converged")]
+        cross = fit_inlet(pairs, fit)
+        cells = []
+        for x in FIXED_INLETS:
+            rs = by_x.get(round(x, 6))
+            cells.append("" if not rs else ("%+.3f" % (rs[0]["delta_inf"] - fit)
+                                            + ("" if rs[0].get("converged") else " (nc)")))
+        dflt = [rs[0] for x, rs in by_x.items() if round(x, 6) not in {round(v, 6) for v in FIXED_INLETS}]
+        dcell = ("%.2f: %+.3f" % (dflt[0]["domain"]["x_in"], dflt[0]["delta_inf"] - fit)) if dflt else ""
+        table_rows.append([kk[0], kk[1], kk[2], "%.4f" % fit] + cells + [dcell,
+                          ", ".join("%.2f" % c for c in cross) if cross else "none"])
+    print(table(["kappa", "M", "L", "fit"] + ["%g" % x for x in FIXED_INLETS] + ["default", "fit inlet"],
+                table_rows))
+    print()
+
+
 def main():
     ap = argparse.ArgumentParser(
         description="Markdown report (on stdout) of the scripts/ehl_validate.sh results in OUTDIR.",
@@ -280,6 +330,11 @@ def main():
             print(table(["kappa", "M", "L", "x_in", "x_out", "y_half", "status", "Delta_inf", "hc", "fit"], rows))
             print()
         print_failed(dom_failed)
+    inl_all = load(outdir, "inlet")
+    inl, inl_failed = split(inl_all)
+    if inl_all:
+        print_inlet(inl)
+        print_failed(inl_failed)
     sw = load(outdir, "sweep")
     if sw:
         ok = [r for r in sw if r.get("converged")]

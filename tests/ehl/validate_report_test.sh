@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts/ehl_validate_report.py on a synthetic scripts/ehl_validate.sh output (CTest label unit): every
 # section with solves that failed to run ({"failed_args": ...} lines, as ehl_validate.sh writes them) and an
-# unreadable line must give a report that lists them, instead of a KeyError.
+# unreadable line must give a report that lists them, instead of a KeyError; the inlet scan must find the
+# inlet at which Delta_inf crosses the fit (or none).
 # usage: validate_report_test.sh <workdir>
 set -euo pipefail
 work="$1"
@@ -9,7 +10,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 PY=/usr/bin/python3
 rm -rf "$work"
 mkdir -p "$work"
-"$PY" - "$work" <<'PY'
+"$PY" - "$work" "$here/../../scripts" <<'PY'
 import json, sys
 w = sys.argv[1]
 
@@ -34,6 +35,18 @@ files = {
     "domain": [bad("--M 50 --L 5 --kappa 0.05 --grid 257 --x-in -6"), "{truncated"],
     "sweep": [ok(5, 0, 1, 129), bad("--M 10 --L 0 --kappa 1 --grid 129")],
 }
+# inlet scan: Delta_inf - fit = +0.02, +0.01, -0.01, ... at x_in = -2.5, -3, -3.5, ... -> the fit inlet -3.25;
+# a second case above the fit everywhere -> none; plus the default-rule solve (x_in -4.6) and a failed solve
+sys.path.insert(0, sys.argv[2])
+from ehl_validate_report import delta_fit, FIXED_INLETS
+lines = []
+for M, shift in ((200, 0.0), (500, 0.1)):
+    f = delta_fit(M, 10, 1.0)
+    for x, e in zip(FIXED_INLETS, (0.02, 0.01, -0.01, -0.02, -0.03, -0.04, -0.05, -0.06)):
+        lines.append(ok(M, 10, 1.0, 257, d=f + e + shift, domain=dict(x_in=x, x_out=1.5, y_half=3.0)))
+    lines.append(ok(M, 10, 1.0, 257, d=f - 0.025 + shift, domain=dict(x_in=-4.6, x_out=1.5, y_half=3.0)))
+lines.append(bad("--M 200 --L 10 --kappa 1 --grid 257 --x-in -12"))
+files["inlet"] = lines
 for name, lines in files.items():
     open("%s/%s.jsonl" % (w, name), "w").write("\n".join(lines) + "\n")
 PY
@@ -44,7 +57,9 @@ expect() { # count, pattern
     n=$(grep -cF -- "$2" "$work/report.md" || true)
     if [ "$n" -ne "$1" ]; then echo "FAIL: '$2' found $n times, expected $1"; fail=1; fi
 }
-expect 5 "solve(s) failed to run"
+expect 6 "solve(s) failed to run"
+expect 1 "| -4.60: -0.025 | -3.25 |"
+expect 1 "| -4.60: +0.075 | none |"
 expect 1 '`--M 200 --L 10 --kappa 1 --grid 257`'
 expect 1 '| 0.22 | 50 | 1 | 257 | `--M 50 --L 1 --kappa 0.22 --grid 257` |'
 expect 2 "| failed to run |"
