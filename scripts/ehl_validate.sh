@@ -65,6 +65,7 @@ if want_named inlet; then
     for x in "" "--x-in -2.5" "--x-in -3" "--x-in -3.5" "--x-in -4" "--x-in -5" "--x-in -6" "--x-in -8" "--x-in -12"; do
       echo "--M $M --L $L --kappa $k --grid $GRID $x"; done
   done; done; done | run_cases inlet
+  "$PY" "$here/ehl_plot_inlet.py" "$OUT" "$OUT/inlet_scan.png"
 fi
 if want sweep; then
   for k in 1 0.22 0.1 0.05; do for L in 0 1 2.5 5 10 25; do for M in 5 10 20 50 100 200 500 1000 2000 5000; do

@@ -66,4 +66,7 @@ expect 2 "| failed to run |"
 expect 1 "(line 2 of domain.jsonl is not JSON)"
 expect 1 "1 converged, 1 failed to run"
 if [ $fail -ne 0 ]; then sed 's/^/    | /' "$work/report.md"; exit 1; fi
+# the inlet-scan plot of the same synthetic scan (skips the failed solve)
+"$PY" "$here/../../scripts/ehl_plot_inlet.py" "$work" | grep -q "(18 solves)" || { echo "FAIL: ehl_plot_inlet.py"; exit 1; }
+[ -s "$work/inlet_scan.png" ] || { echo "FAIL: no inlet_scan.png"; exit 1; }
 echo "validate report: failed solves listed"
