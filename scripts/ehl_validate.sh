@@ -21,12 +21,16 @@ mkdir -p "$OUT"
 sections=("$@")
 [ ${#sections[@]} -eq 0 ] && sections=(all)
 
-# run_cases <section> : reads "args" lines on stdin, runs `ehl_tables solve <args> --json`, one JSON per line
+# run_cases <section> : reads "args" lines on stdin, runs `ehl_tables solve <args> --json`, one JSON per line;
+# prints "[done/total] args" on stderr as each solve finishes
 run_cases() {
-  local name="$1" file="$OUT/$1.jsonl"
+  local name="$1" file="$OUT/$1.jsonl" list
+  list="$(cat)"
   : > "$file"
-  echo "== $name -> $file"
-  xargs -P "$JOBS" -I{} sh -c "\"$EHL_TABLES\" solve {} --json 2>/dev/null | $PY -c 'import json,sys; print(json.dumps(json.load(sys.stdin)))' || echo '{\"failed_args\": \"{}\"}'" >> "$file"
+  local total
+  total=$(printf '%s\n' "$list" | grep -c . || true)
+  echo "== $name -> $file ($total solves, $JOBS at a time)"
+  printf '%s\n' "$list" | xargs -P "$JOBS" -I{} sh -c "{ \"$EHL_TABLES\" solve {} --json 2>/dev/null | $PY -c 'import json,sys; print(json.dumps(json.load(sys.stdin)))' || echo '{\"failed_args\": \"{}\"}'; } >> \"$file\"; echo \"[\$(grep -c . \"$file\")/$total] {}\" >&2"
 }
 
 want() { for s in "${sections[@]}"; do [ "$s" = all ] || [ "$s" = "$1" ] && return 0; done; return 1; }
