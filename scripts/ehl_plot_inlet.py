@@ -9,7 +9,6 @@ Reads OUTDIR/inlet.jsonl (one `ehl_tables solve --json` object per line; lines w
 +-0.03 band of the issue's criterion shaded, the default rule's inlet marked by a filled circle. Non-converged
 solves are left out of the lines. OUT.png defaults to OUTDIR/inlet_scan.png.
 """
-import json
 import os
 import sys
 
@@ -19,23 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ehl_validate_report import FIXED_INLETS, delta_fit  # noqa: E402
-
-
-def load(path):
-    rows = []
-    with open(path) as f:
-        for line in f:
-            line = line.strip()
-            if not line:
-                continue
-            try:
-                r = json.loads(line)
-            except ValueError:
-                continue
-            if isinstance(r, dict) and "delta_inf" in r and r.get("converged"):
-                rows.append(r)
-    return rows
+from ehl_validate_report import FIXED_INLETS, delta_fit, load, split  # noqa: E402
 
 
 def main():
@@ -47,7 +30,7 @@ def main():
     if not os.path.exists(src):
         print("ehl_plot_inlet: no %s (run scripts/ehl_validate.sh inlet first)" % src, file=sys.stderr)
         return 1
-    rows = load(src)
+    rows = [r for r in split(load(outdir, "inlet"))[0] if r.get("converged")]
     if not rows:
         print("ehl_plot_inlet: no converged solve in %s" % src, file=sys.stderr)
         return 1
