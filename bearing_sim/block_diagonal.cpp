@@ -1,5 +1,7 @@
 #include "bearing_sim/block_diagonal.hpp"
 
+#include "common/cpu_dispatch.hpp"
+
 #include <algorithm>
 #include <cassert>
 
@@ -81,8 +83,7 @@ int BlockDiagonal::largest_block() const {
     return m;
 }
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void BlockDiagonal::apply(const double* x,
-                                                                                      double* y) const {
+EHLB_CLONES_X86_64_V3 void BlockDiagonal::apply(const double* x, double* y) const {
     assert(valid());
     const double* v = values_.data();
     for (const Run& r : runs_) {

@@ -1,9 +1,10 @@
 #include "bearing_sim/dense_matvec.hpp"
 
+#include "common/cpu_dispatch.hpp"
+
 namespace bearing {
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void dense_matvec(int n, const double* A,
-                                                                              const double* x, double* y) {
+EHLB_CLONES_X86_64_V3 void dense_matvec(int n, const double* A, const double* x, double* y) {
     for (int i = 0; i < n; ++i)
         y[i] = 0.0;
     int j = 0;

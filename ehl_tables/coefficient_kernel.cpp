@@ -1,12 +1,13 @@
 #include "ehl_tables/coefficient_kernel.hpp"
 
+#include "common/cpu_dispatch.hpp"
+
 #include <cmath>
 
 namespace ehl {
 
-__attribute__((target_clones("avx2", "default"))) void
-lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda, const double* P, double* rho,
-                       double* drho, double* mob, int n) {
+EHLB_CLONES_AVX2 void lubricant_coefficients(const common::ScaledLubricant& lub, double inv_lambda,
+                                             const double* P, double* rho, double* drho, double* mob, int n) {
     const bool roelands = lub.viscosity == common::ViscosityModel::roelands;
     const bool dh = lub.density == common::DensityModel::dowson_higginson;
     const double ab = lub.alpha_bar;

@@ -1,5 +1,7 @@
 #include "ehl_tables/relaxation.hpp"
 
+#include "common/cpu_dispatch.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -56,8 +58,7 @@ inline bool eliminate_interior(double* band, double* rhs, int t) {
 }
 } // namespace
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) bool solve_band(double* band, double* rhs,
-                                                                            int m) {
+EHLB_CLONES_X86_64_V3 bool solve_band(double* band, double* rhs, int m) {
     int t = 0;
     for (; t + 4 < m; ++t)
         if (!eliminate_interior(band, rhs, t)) return false;
@@ -113,8 +114,7 @@ LineRelaxer::LineRelaxer(int max_nx, int max_ny)
       band_(static_cast<std::size_t>(max_nx) * bw), rhs_(max_nx), res_(max_nx), jd_(max_nx), active_(max_nx) {
 }
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) int
-LineRelaxer::sweep(Level& lv, const Physics& phys, const RelaxParams& prm) {
+EHLB_CLONES_X86_64_V3 int LineRelaxer::sweep(Level& lv, const Physics& phys, const RelaxParams& prm) {
     const int nx = lv.g.nx, ny = lv.g.ny;
     const double hx = lv.g.hx;
     const double ihx = 1.0 / hx;

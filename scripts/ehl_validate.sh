@@ -2,7 +2,8 @@
 # Validation of the steady EHL solver (issue 3) at the paper's grid (257^2 by default).
 #   scripts/ehl_validate.sh [all|grid|nijenbanning|fits|closure|figure3|sweep|inlet] ...
 # (inlet is not part of all: the scan of the inlet extent X_in behind the kappa = 0.05 fit deviation,
-#  270 solves at GRID, about 10 min at 257^2 with JOBS=2; run it by name)
+#  270 solves at GRID, 230 s of solver time at 257^2, under 5 min with JOBS=2; the inlets are
+#  FIXED_INLETS of ehl_validate_report.py; run it by name)
 # Environment: EHL_TABLES (path of the ehl_tables binary), GRID (default 257), SWEEP_GRID (default 129),
 #              OUT (default results/ehl_validation), JOBS (parallel solves, default 1).
 # Writes one JSON object per solve (ehl_tables solve --json) to $OUT/<section>.jsonl and the Markdown report
@@ -30,7 +31,12 @@ run_cases() {
   local total
   total=$(printf '%s\n' "$list" | grep -c . || true)
   echo "== $name -> $file ($total solves, $JOBS at a time)"
-  printf '%s\n' "$list" | xargs -P "$JOBS" -I{} sh -c "{ \"$EHL_TABLES\" solve {} --json 2>/dev/null | $PY -c 'import json,sys; print(json.dumps(json.load(sys.stdin)))' || echo '{\"failed_args\": \"{}\"}'; } >> \"$file\"; echo \"[\$(grep -c . \"$file\")/$total] {}\" >&2"
+  # sh -c arguments: $0 solver, $1 python, $2 output file, $3 total, $4 the solve's arguments (word-split on
+  # purpose); a solve without JSON output leaves {"failed_args": ...}; the count is that of the lines written
+  printf '%s\n' "$list" | xargs -P "$JOBS" -I{} sh -c '
+    if out="$("$0" solve $4 --json 2>/dev/null | "$1" -c "import json, sys; print(json.dumps(json.load(sys.stdin)))")"
+    then printf "%s\n" "$out" >> "$2"; else printf "{\"failed_args\": \"%s\"}\n" "$4" >> "$2"; fi || exit 255
+    echo "[$(grep -c . "$2")/$3] $4" >&2' "$EHL_TABLES" "$PY" "$file" "$total" {}
 }
 
 want() { for s in "${sections[@]}"; do [ "$s" = all ] || [ "$s" = "$1" ] && return 0; done; return 1; }
@@ -65,9 +71,12 @@ fi
 if want_named inlet; then
   # Delta_inf against the inlet extent at fixed x_out, y_half (the rule's) for the fitted kappa = 0.22, 0.05:
   # the report finds the X_in at which Delta_inf equals the fit (eqs 23-26), i.e. the inlet the fit implies
+  inlets="$("$PY" -c "import sys; sys.path.insert(0, sys.argv[1]); from ehl_validate_report import FIXED_INLETS
+print(' '.join('%g' % x for x in FIXED_INLETS))" "$here")"
   for k in 0.22 0.05; do for M in 50 100 200 500 1000; do for L in 0 5 10; do
-    for x in "" "--x-in -2.5" "--x-in -3" "--x-in -3.5" "--x-in -4" "--x-in -5" "--x-in -6" "--x-in -8" "--x-in -12"; do
-      echo "--M $M --L $L --kappa $k --grid $GRID $x"; done
+    for x in rule $inlets; do
+      if [ "$x" = rule ]; then echo "--M $M --L $L --kappa $k --grid $GRID"; else echo "--M $M --L $L --kappa $k --grid $GRID --x-in $x"; fi
+    done
   done; done; done | run_cases inlet
   "$PY" "$here/ehl_plot_inlet.py" "$OUT" "$OUT/inlet_scan.png"
 fi

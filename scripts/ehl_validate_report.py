@@ -149,7 +149,8 @@ def table(header, rows):
     return "\n".join(out)
 
 
-# inlets X_in scanned by `ehl_validate.sh inlet` (the default-rule solve is the extra one per case)
+# inlets X_in scanned by `ehl_validate.sh inlet`, which reads this list (the default-rule solve is the extra
+# one per case)
 FIXED_INLETS = (-2.5, -3.0, -3.5, -4.0, -5.0, -6.0, -8.0, -12.0)
 
 
@@ -171,29 +172,33 @@ def fit_inlet(pairs, fit):
 
 def print_inlet(rows):
     """Delta_inf against the inlet extent, and the inlet at which it meets the fit (eqs 5-6, 23-26)."""
+    rows = [r for r in rows if isinstance(r.get("domain"), dict) and "x_in" in r["domain"]]
     keys = sorted({(r["kappa"], r["M"], r["L"]) for r in rows}, key=lambda t: (-t[0], t[1], t[2]))
     print("## Inlet scan: Delta_inf - fit against the inlet X_in (x_out, y_half of the rule)\n")
     print("`fit inlet` = the X_in at which Delta_inf equals eqs 5-6 / 23-26 (linear interpolation between the "
-          "scanned inlets; `none` = no crossing in the scanned range); `default` = the rule's X_in and its "
-          "deviation.\n")
+          "converged solves; `none` = no crossing in the scanned range); `default` = the rule's X_in and its "
+          "deviation; `(nc)` = not converged (value at stop, not used for the crossing).\n")
+
+    def scanned(x):
+        return any(abs(x - v) < 1e-6 for v in FIXED_INLETS)
+
     table_rows = []
     for kk in keys:
         sel = [r for r in rows if (r["kappa"], r["M"], r["L"]) == kk]
         fit = delta_fit(kk[1], kk[2], kk[0])
-        by_x = {}
-        for r in sel:
-            by_x.setdefault(round(r["domain"]["x_in"], 6), []).append(r)
-        pairs = [(x, rs[0]["delta_inf"]) for x, rs in by_x.items() if rs[0].get("converged")]
-        cross = fit_inlet(pairs, fit)
+
+        def cell(r):
+            return "%+.3f" % (r["delta_inf"] - fit) + ("" if r.get("converged") else " (nc)")
+
+        cross = fit_inlet([(r["domain"]["x_in"], r["delta_inf"]) for r in sel if r.get("converged")], fit)
         cells = []
         for x in FIXED_INLETS:
-            rs = by_x.get(round(x, 6))
-            cells.append("" if not rs else ("%+.3f" % (rs[0]["delta_inf"] - fit)
-                                            + ("" if rs[0].get("converged") else " (nc)")))
-        dflt = [rs[0] for x, rs in by_x.items() if round(x, 6) not in {round(v, 6) for v in FIXED_INLETS}]
-        dcell = ("%.2f: %+.3f" % (dflt[0]["domain"]["x_in"], dflt[0]["delta_inf"] - fit)) if dflt else ""
-        table_rows.append([kk[0], kk[1], kk[2], "%.4f" % fit] + cells + [dcell,
-                          ", ".join("%.2f" % c for c in cross) if cross else "none"])
+            at = [r for r in sel if abs(r["domain"]["x_in"] - x) < 1e-6]
+            cells.append(cell(at[0]) if at else "")
+        dflt = [r for r in sel if not scanned(r["domain"]["x_in"])]
+        dcell = ("%.2f: %s" % (dflt[0]["domain"]["x_in"], cell(dflt[0]))) if dflt else ""
+        table_rows.append(["%g" % kk[0], "%g" % kk[1], "%g" % kk[2], "%.4f" % fit] + cells + [
+            dcell, ", ".join("%.2f" % c for c in cross) if cross else "none"])
     print(table(["kappa", "M", "L", "fit"] + ["%g" % x for x in FIXED_INLETS] + ["default", "fit inlet"],
                 table_rows))
     print()
