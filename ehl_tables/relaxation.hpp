@@ -63,7 +63,8 @@ private:
 /// Solves the banded system (lower bandwidth 2, upper bandwidth 2, partial pivoting) in place;
 /// row r of `band` holds columns r-2 .. r+4 (the last two are fill space, set to zero on entry).
 /// Returns false if a pivot is zero. No allocation. Like LineRelaxer::sweep, also compiled for
-/// x86-64-v3 (AVX2 + FMA, chosen at run time; results differ at rounding level, ~8 % faster solves).
+/// x86-64-v3 with GCC (EHLB_CLONES_X86_64_V3: AVX2 + FMA, chosen at run time; results differ at rounding
+/// level, 5-8 % faster solves).
 bool solve_band(double* band, double* rhs, int m);
 
 } // namespace ehl
