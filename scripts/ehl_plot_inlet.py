@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ehl_validate_report import FIXED_INLETS, delta_fit, load, split  # noqa: E402
+from ehl_validate_report import delta_fit, is_scanned_inlet, load, split  # noqa: E402
 
 
 def main():
@@ -40,7 +40,6 @@ def main():
     Ls = sorted({r["L"] for r in rows})
     styles = ["-", "--", ":", "-."]
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    fixed = {round(x, 6) for x in FIXED_INLETS}
     fig, axes = plt.subplots(1, len(kappas), figsize=(6.2 * len(kappas), 4.6), squeeze=False)
     for ax, k in zip(axes[0], kappas):
         ax.axhspan(-0.03, 0.03, color="0.9", zorder=0)
@@ -58,7 +57,7 @@ def main():
                 ax.plot(x, y, styles[il % len(styles)], color=c, lw=1.3,
                         label=("M = %g" % M) if il == 0 else None)
                 for r, yy in zip(sel, y):
-                    if round(r["domain"]["x_in"], 6) not in fixed:
+                    if not is_scanned_inlet(r["domain"]["x_in"]):
                         ax.plot([r["domain"]["x_in"]], [yy], "o", color=c, ms=5)
         ax.set_xlabel("inlet X_in = x_in/a")
         ax.set_ylabel("Delta_inf - fit")

@@ -154,6 +154,11 @@ def table(header, rows):
 FIXED_INLETS = (-2.5, -3.0, -3.5, -4.0, -5.0, -6.0, -8.0, -12.0)
 
 
+def is_scanned_inlet(x):
+    """True for an X_in of FIXED_INLETS; the other solve of a case is its default-rule one."""
+    return any(abs(x - v) < 1e-6 for v in FIXED_INLETS)
+
+
 def fit_inlet(pairs, fit):
     """X_in at which Delta_inf equals the fit, by linear interpolation between the scanned inlets
     (pairs of (x_in, Delta_inf) of converged solves); several crossings are all returned, none -> []."""
@@ -179,9 +184,6 @@ def print_inlet(rows):
           "converged solves; `none` = no crossing in the scanned range); `default` = the rule's X_in and its "
           "deviation; `(nc)` = not converged (value at stop, not used for the crossing).\n")
 
-    def scanned(x):
-        return any(abs(x - v) < 1e-6 for v in FIXED_INLETS)
-
     table_rows = []
     for kk in keys:
         sel = [r for r in rows if (r["kappa"], r["M"], r["L"]) == kk]
@@ -195,7 +197,7 @@ def print_inlet(rows):
         for x in FIXED_INLETS:
             at = [r for r in sel if abs(r["domain"]["x_in"] - x) < 1e-6]
             cells.append(cell(at[0]) if at else "")
-        dflt = [r for r in sel if not scanned(r["domain"]["x_in"])]
+        dflt = [r for r in sel if not is_scanned_inlet(r["domain"]["x_in"])]
         dcell = ("%.2f: %s" % (dflt[0]["domain"]["x_in"], cell(dflt[0]))) if dflt else ""
         table_rows.append(["%g" % kk[0], "%g" % kk[1], "%g" % kk[2], "%.4f" % fit] + cells + [
             dcell, ", ".join("%.2f" % c for c in cross) if cross else "none"])
