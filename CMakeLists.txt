@@ -22,6 +22,7 @@ include(GitVersion)
 add_subdirectory(common)
 add_subdirectory(ehl_tables)
 add_subdirectory(bearing_sim)
+add_subdirectory(bench)
 
 if(EHLB_BUILD_TESTS)
   enable_testing()

@@ -1,42 +1,48 @@
-# bearing: outer-ring FE, CMS, balls, contact geometry, statics, modes, Newmark, FRF;
-# bearing_sim: the command-line tool on top.
+# bearing_sim: the online stage.
+#   config/     the bearing configuration (schema, validation, effective config)
+#   ring/       outer ring: section, Q9 mesh, Fourier-axisymmetric FE, eigen-solver, CMS reduction
+#   contact/    contact kinematics, building a contact law from the config, tabulated laws for the
+#               time integration, rigid-ring (Harris) statics
+#   model/      the bearing model (balls + ring), statics, modes, mode tracking
+#   analysis/   the analyses behind the commands (statics, modes, speed sweep, contact report)
+#   transient/  Newmark + modified Newton-Raphson, random excitation, Welch FRFs, modal damping
+#   io/         CSV and HDF5 result files
+#   app/        the bearing_sim command line
 add_library(bearing
-  # configuration, kinematics, rigid-ring statics, contact analysis, command line
-  bearing_config.cpp
-  kinematics.cpp
-  rigid_ring.cpp
-  contact_analysis.cpp
-  app.cpp
-  # bearing model: ring interface, contact laws, balls and contact geometry, statics, modes, mode tracking
-  outer_ring.cpp
-  contact_laws.cpp
-  bearing_model.cpp
-  statics.cpp
-  modal.cpp
-  mode_tracking.cpp
-  analysis.cpp
-  results_io.cpp
-  # outer ring: section geometry, mapped Q9 mesh, Fourier-axisymmetric FE, eigen-solver, CMS reduction
-  ring_section.cpp
-  ring_mesh.cpp
-  subspace_eigen.cpp
-  ring_fe.cpp
-  cms.cpp
-  # transient dynamics (issue 7): tabulated contact laws, Newmark + modified Newton-Raphson, random
-  # excitation, Welch FRFs, modal damping, the transient analysis and command
-  contact_interpolant.cpp
-  block_diagonal.cpp
-  dense_matvec.cpp
-  newmark.cpp
-  excitation.cpp
-  frf.cpp
-  modal_damping.cpp
-  transient_analysis.cpp
-  transient_app.cpp)
+  config/bearing_config.cpp
+  ring/ring_section.cpp
+  ring/ring_mesh.cpp
+  ring/subspace_eigen.cpp
+  ring/ring_fe.cpp
+  ring/cms.cpp
+  ring/outer_ring.cpp
+  contact/kinematics.cpp
+  contact/contact_law_builder.cpp
+  contact/contact_interpolant.cpp
+  contact/rigid_ring_statics.cpp
+  model/block_diagonal.cpp
+  model/bearing_model.cpp
+  model/statics.cpp
+  model/modal.cpp
+  model/mode_tracking.cpp
+  analysis/bearing_analysis.cpp
+  analysis/contact_analysis.cpp
+  transient/dense_matvec.cpp
+  transient/newmark.cpp
+  transient/excitation.cpp
+  transient/frf.cpp
+  transient/modal_damping.cpp
+  transient/transient_analysis.cpp
+  io/results_io.cpp)
 target_include_directories(bearing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bearing
   PUBLIC common Eigen3::Eigen ehlb::options
-  PRIVATE ehlb_hdf5 CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FFTW3)
+  PRIVATE ehlb_hdf5 nlohmann_json::nlohmann_json PkgConfig::FFTW3)
 
-add_executable(bearing_sim main.cpp)
-target_link_libraries(bearing_sim PRIVATE bearing ehlb::options)
+# bearing_sim: run | static | modes | sweep | transient | contact | keys
+add_executable(bearing_sim
+  app/main.cpp
+  app/bearing_sim_app.cpp
+  app/bearing_transient_app.cpp)
+target_link_libraries(bearing_sim PRIVATE bearing ehlb_hdf5 CLI11::CLI11 nlohmann_json::nlohmann_json
+  PkgConfig::FFTW3 ehlb::options)

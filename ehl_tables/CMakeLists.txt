@@ -1,33 +1,48 @@
-# ehl: steady (and later transient) EHL point-contact solver, MPI-free; ehl_bench: benchmark program.
+# ehl_tables: the offline stage.
+#   multigrid/  grids, grid transfers, line relaxation, elastic deformation (FFT / MLMI), the FAS cycle
+#   steady/     discretization of the steady EHL equations, lubricant coefficient kernel, steady solver
+#   transient/  transient EHL with the ball's equation of motion, damping fit and its error estimate
+#   impedance/  dynamic stiffness and damping k(w), C(w) by forced oscillation
+#   sweep/      table sweep: config, case runner, journal (MPI-free) and the MPI scheduler (ehl_sweep)
+#   app/        the ehl_tables command line
 add_library(ehl
-  grid.cpp
-  deformation.cpp
-  discretization.cpp
-  relaxation.cpp
-  multigrid.cpp
-  coefficient_kernel.cpp
-  fas_cycle.cpp
-  steady_solver.cpp
-  transient_solver.cpp
-  damping_fit.cpp
-  contact_impedance.cpp
-  heap_policy.cpp)
+  multigrid/grid.cpp
+  multigrid/deformation.cpp
+  multigrid/grid_transfer.cpp
+  multigrid/relaxation.cpp
+  multigrid/fas_cycle.cpp
+  steady/discretization.cpp
+  steady/coefficient_kernel.cpp
+  steady/steady_solver.cpp
+  transient/transient_solver.cpp
+  transient/damping_fit.cpp
+  impedance/contact_impedance.cpp
+  sweep/sweep_config.cpp
+  sweep/sweep_runner.cpp
+  sweep/sweep_journal.cpp)
 # exp/log of the lubricant laws vectorised through the SIMD math library (finite inputs by contract)
-set_source_files_properties(coefficient_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
+set_source_files_properties(steady/coefficient_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
 target_include_directories(ehl PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ehl PUBLIC common Eigen3::Eigen PkgConfig::FFTW3 ehlb::options)
+target_link_libraries(ehl PUBLIC common Eigen3::Eigen PkgConfig::FFTW3 ehlb::options
+  PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(ehl_bench bench_steady.cpp)
-target_link_libraries(ehl_bench PRIVATE ehl ehlb::options)
-
-# Table sweep: config, case runner and journal are MPI-free (part of ehl); ehl_sweep is the only library
-# that links MPI (scheduler, RAII session).
-target_sources(ehl PRIVATE sweep_config.cpp sweep_runner.cpp sweep_journal.cpp)
-target_link_libraries(ehl PRIVATE nlohmann_json::nlohmann_json)
-add_library(ehl_sweep sweep_mpi.cpp)
+# The only library that links MPI: the sweep's scheduler and RAII session.
+add_library(ehl_sweep sweep/sweep_mpi.cpp)
 target_link_libraries(ehl_sweep PUBLIC ehl MPI::MPI_CXX ehlb::options)
 
-# ehl_tables: command line (`ehl_tables solve | sweep | info | fit`).
-add_executable(ehl_tables main.cpp solve_app.cpp table_app.cpp transient_app.cpp impedance_app.cpp contact_cli_options.cpp
-  json_attributes.cpp)
-target_link_libraries(ehl_tables PRIVATE ehl ehl_sweep common CLI11::CLI11 nlohmann_json::nlohmann_json ehlb::options)
+# The process-wide heap policy of the EHL programs (the tool and the benchmark).
+add_library(ehl_heap_policy STATIC app/heap_policy.cpp)
+target_include_directories(ehl_heap_policy PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ehl_heap_policy PRIVATE ehlb::options)
+
+# ehl_tables: solve | transient | impedance | sweep | info | lookup | fit
+add_executable(ehl_tables
+  app/main.cpp
+  app/solve_app.cpp
+  app/table_app.cpp
+  app/ehl_transient_app.cpp
+  app/impedance_app.cpp
+  app/contact_cli_options.cpp
+  app/json_attributes.cpp)
+target_link_libraries(ehl_tables PRIVATE ehl ehl_sweep ehl_heap_policy common CLI11::CLI11
+  nlohmann_json::nlohmann_json ehlb::options)

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build/release}"
-exe="$build/tests/bearing/bench_transient"
+exe="$build/bench/bench_transient"
 [ -x "$exe" ] || { echo "bench_transient: $exe not built (cmake --build $build --target bench_transient)" >&2; exit 1; }
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores; $(uname -sr)"
 echo "date: $(date -Is); load average: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build/release}"
 sim="$build/bearing_sim/bearing_sim"
-bench="$build/tests/bearing/bench_transient"
+bench="$build/bench/bench_transient"
 common=(--set operating.axial_load=100 --set contact.damping=fixed --set contact.damping_value=100)
 mkdir -p results/6202_table2 results/6202_table2_long
 "$sim" transient configs/6202.toml "${common[@]}" --out results/6202_table2 --json > results/6202_table2/transient.json

@@ -1,6 +1,7 @@
 add_subdirectory(common)
-add_subdirectory(ehl)
-add_subdirectory(bearing)
+add_subdirectory(ehl_tables)
+add_subdirectory(bearing_sim)
+add_subdirectory(scripts)
 add_subdirectory(regression)
 
 # Malformed inputs across both tools: each must fail cleanly (issue 8).

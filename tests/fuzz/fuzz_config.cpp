@@ -1,9 +1,9 @@
 // libFuzzer harness for the strict TOML config layer (issue 8): arbitrary bytes as a bearing_sim config
 // (first byte even) or an ehl_tables sweep config (odd). Only common::Error may escape the parsers; any
 // other exception, crash or sanitizer report is a bug.
-#include "bearing_sim/bearing_config.hpp"
-#include "common/error.hpp"
-#include "ehl_tables/sweep_config.hpp"
+#include "bearing_sim/config/bearing_config.hpp"
+#include "common/core/error.hpp"
+#include "ehl_tables/sweep/sweep_config.hpp"
 
 #include <cstddef>
 #include <cstdint>

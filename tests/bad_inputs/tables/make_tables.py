@@ -7,8 +7,8 @@ truncated.h5     small_range.h5 cut to 40 % of its size
 foreign.h5       an HDF5 file that is not a contact table (sealed, so the format check is reached)
 not_hdf5.h5      a text file with an .h5 name
 
-Table files carry the integrity seal of common/table_schema.hpp (a 512-byte HDF5 user block with the
-FNV-1a hash of the rest of the file); seal() writes it the way common/table_seal.cpp does (tests import it).
+Table files carry the integrity seal of common/table/table_schema.hpp (a 512-byte HDF5 user block with the
+FNV-1a hash of the rest of the file); seal() writes it the way common/table/table_seal.cpp does (tests import it).
 """
 import os
 import shutil

@@ -1,0 +1,12 @@
+# Tests of the Python scripts in scripts/ (synthetic inputs or short real runs).
+# scripts/ehl_validate_report.py lists solves that failed to run (synthetic input, no solver).
+ehlb_add_script_test(Scripts.ValidateReportFailedSolves
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_report_test.sh ${CMAKE_CURRENT_BINARY_DIR}/validate_report
+  LABELS unit
+  TIMEOUT 60)
+# scripts/refit_damping.py reproduces the C++ fit of a short real run and recovers a known C from a synthetic
+# spring-damper history with both springs.
+ehlb_add_script_test(Scripts.RefitDampingRecoversC
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refit_damping_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/refit_damping
+  LABELS unit
+  TIMEOUT 120)
