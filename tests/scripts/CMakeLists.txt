@@ -10,3 +10,8 @@ ehlb_add_script_test(Scripts.RefitDampingRecoversC
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refit_damping_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/refit_damping
   LABELS unit
   TIMEOUT 120)
+# README.md is a front page (<= 250 lines) linking every docs/ page; no link of README.md or docs/ is broken.
+ehlb_add_script_test(Docs.FrontPageAndLinks
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh ${PROJECT_SOURCE_DIR}
+  LABELS unit
+  TIMEOUT 60)
