@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Bearing benchmark (issues 4 and 7): wall and CPU time of the bearing_sim commands behind README's
+# Bearing benchmark: wall and CPU time of the bearing_sim commands behind README's
 # bearing timings, each run REPEATS times on the reference config:
 #   static          bearing_sim static (60 N, 0 rpm, table law; includes mesh + FE + CMS build)
 #   modes           bearing_sim modes (static equilibrium + eigen-analysis)
 #   sweep fit 25    bearing_sim sweep, contact.model = ehl-fit, sweep.points = 25
-#   sweep table 60  bearing_sim sweep, table law, sweep.points = 60 (issue 4 target <= 2 s)
+#   sweep table 60  bearing_sim sweep, table law, sweep.points = 60 (target <= 2 s)
 #   transient       bearing_sim transient, 0.5 s of bearing time at 200 kHz, all outputs written
 # Wall and CPU (user + sys) times come from /usr/bin/time; besides them the table gives what the programs
 # report themselves: the outer-ring build ("outer ring built in"), the sweep's time per speed point

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sweep throughput benchmark (issue 5): the same small sweep (48 converging cases, grid $GRID, default 129) on 1 and 2
+# Sweep throughput benchmark: the same small sweep (48 converging cases, grid $GRID, default 129) on 1 and 2
 # ranks; prints cases per minute, the speed-up, and the overhead per case two ways:
 #  - direct: the time each rank spends outside the solver per case (journal write + fsync, scheduling
 #    messages), as the sweep itself reports it on stderr;
@@ -8,6 +8,7 @@
 #    holds the idle time of the ranks that finish first at the end of the sweep (up to one case each).
 # usage: scripts/bench_sweep.sh [ehl_tables]   (run on an otherwise idle machine)
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 exe="${1:-build/release/ehl_tables/ehl_tables}"
 work=$(mktemp -d)

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Transient performance benchmark (issue 7): Newmark steps per second of the default 6202 model (118 DOF)
+# Transient performance benchmark: Newmark steps per second of the default 6202 model (118 DOF)
 # and the whole `bearing_sim transient` analysis of 0.5 s of bearing time sampled at 200 kHz.
 # Prints machine, date and load; wall and CPU times (they differ when other jobs share the cores).
 # usage: scripts/bench_transient.sh [build dir]   (default build/release; run on an otherwise idle machine)
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 build="${1:-build/release}"
 exe="$build/bench/bench_transient"

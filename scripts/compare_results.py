@@ -253,8 +253,8 @@ def compare_h5(path, a_path, b_path, d, renames):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("reference")
-    ap.add_argument("candidate")
+    ap.add_argument("reference", help="result tree to compare against (e.g. the outputs before a change)")
+    ap.add_argument("candidate", help="result tree to check")
     ap.add_argument("--rtol", type=float, default=1e-9, help="relative tolerance (default 1e-9)")
     ap.add_argument("--atol", type=float, default=1e-300, help="absolute tolerance (default 1e-300)")
     ap.add_argument("--renames", help="JSON file {old: new} of intended output-name changes")

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Observed order of convergence of the damping C (issue 6), from `scripts/ehl_damping_validate.sh order`.
+"""Observed order of convergence of the damping C, from `scripts/ehl_damping_validate.sh order`.
 
   ehl_damping_order.py <order.jsonl> <runs.csv> <summary.csv>
 
@@ -133,5 +133,5 @@ def main(src, runs_csv, summary_csv):
 if __name__ == "__main__":
     if len(sys.argv) != 4 or sys.argv[1] in ("-h", "--help"):
         print(__doc__)
-        sys.exit(0 if len(sys.argv) == 2 else 2)
+        sys.exit(0 if sys.argv[1:] in (["-h"], ["--help"]) else 2)
     main(*sys.argv[1:])

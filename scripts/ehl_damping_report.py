@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""Markdown report of scripts/ehl_damping_validate.sh (issue 6): reads <dir>/<section>.jsonl, prints the report.
+"""Markdown report of scripts/ehl_damping_validate.sh: reads <dir>/<section>.jsonl, prints the report.
 
   ehl_damping_report.py <dir> > <dir>/report.md
+
+<dir> is the script's $OUT; the sections fig7, fig8, fig6, kappa, checks, convergence, sensitivity and bench
+are read when present (one `ehl_tables transient --json` object per line), missing ones are skipped.
 """
 import json
 import os
@@ -57,7 +60,7 @@ def table(head, rows):
 
 
 def main(d):
-    print("# Transient EHL and damping validation (issue 6)\n")
+    print("# Transient EHL and damping validation\n")
     print("Generated %s by scripts/ehl_damping_report.py from %s.  " % (time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), d))
     print("Machine: %s.  " % machine())
     anyrun = None
@@ -196,6 +199,9 @@ def main(d):
 
 
 if __name__ == "__main__":
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0)
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     main(sys.argv[1])

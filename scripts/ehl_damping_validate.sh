@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation of the transient EHL solver and the damping values (issue 6): Figures 6-8 of the paper, the
+# Validation of the transient EHL solver and the damping values: Figures 6-8 of the paper, the
 # numerical-error estimates (two grids, two time steps), elliptical contacts, the no-damping checks, grid and
 # time convergence of C, the observed order of convergence of C, and the 129^2 benchmark.
 #   scripts/ehl_damping_validate.sh [all|fig7|fig8|fig6|kappa|checks|convergence|sensitivity|bench|order|impedance] ...

@@ -5,9 +5,9 @@ Usage: scripts/ehl_plot_inlet.py OUTDIR [OUT.png]
 
 Reads OUTDIR/inlet.jsonl (one `ehl_tables solve --json` object per line; lines without a solution, such as
 {"failed_args": ...}, are skipped) and draws one panel per kappa: Delta_inf minus the corrected fit (eqs 5-6,
-23-26 of NOTES.md, from ehl_validate_report.py) over X_in, one colour per M, one line style per L, the
-+-0.03 band of the issue's criterion shaded, the default rule's inlet marked by a filled circle. Non-converged
-solves are left out of the lines. OUT.png defaults to OUTDIR/inlet_scan.png.
+23-26, docs/physics_conventions.md; from ehl_validate_report.py) over X_in, one colour per M, one line style per
+L, the +-0.03 band of the acceptance criterion |Delta_inf - fit| <= 0.03 shaded, the default rule's inlet
+marked by a filled circle. Non-converged solves are left out of the lines. OUT.png defaults to OUTDIR/inlet_scan.png.
 """
 import os
 import sys

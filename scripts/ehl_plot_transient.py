@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of the transient EHL runs (issue 6), Agg backend, PNG output.
+"""Plots of the transient EHL runs, Agg backend, PNG output.
 
   ehl_plot_transient.py fig7 <run.h5> <out.png>      Figure 7: Delta(T) of the transient (solid) and of the
                                                      fitted spring-damper model eq 8 (dashed)
@@ -156,6 +156,9 @@ def fig8(path, out):
 
 
 def main(argv):
+    if len(argv) == 2 and argv[1] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0)
     if len(argv) != 4 or argv[1] not in ("fig6", "fig7", "fig8"):
         sys.exit(__doc__)
     {"fig6": fig6, "fig7": fig7, "fig8": fig8}[argv[1]](argv[2], argv[3])

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation of the steady EHL solver (issue 3) at the paper's grid (257^2 by default).
+# Validation of the steady EHL solver at the paper's grid (257^2 by default).
 #   scripts/ehl_validate.sh [all|grid|nijenbanning|fits|closure|figure3|sweep|inlet] ...
 # (inlet is not part of all: the scan of the inlet extent X_in behind the kappa = 0.05 fit deviation,
 #  270 solves at GRID, 230 s of solver time at 257^2, under 5 min with JOBS=2; the inlets are
@@ -9,6 +9,7 @@
 # Writes one JSON object per solve (ehl_tables solve --json) to $OUT/<section>.jsonl and the Markdown report
 # $OUT/report.md (scripts/ehl_validate_report.py). Every solve is run exactly as printed in the log.
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 EHL_TABLES="${EHL_TABLES:-$root/build/release/ehl_tables/ehl_tables}"

@@ -2,8 +2,9 @@
 """Markdown report of scripts/ehl_validate.sh results (numpy only; no solver logic here).
 
 Usage: ehl_validate_report.py OUTDIR > report.md
-References implemented independently here: corrected Delta_inf fits (NOTES.md 2), Nijenbanning central film
-(NOTES.md 3), Hertz relation D(kappa) via the AGM elliptic integrals.
+References implemented independently here: corrected Delta_inf fits (docs/physics_conventions.md,
+Corrected equations), Nijenbanning central film (docs/physics_conventions.md, Validation formulas), Hertz
+relation D(kappa) via the AGM elliptic integrals.
 
 Solves that produced no JSON (ehl_validate.sh writes {"failed_args": "<solve arguments>"} for them) are
 listed per section as "failed to run", with M, L, kappa and grid read back from their arguments.
@@ -258,7 +259,8 @@ def main():
     fits_all = load(outdir, "fits")
     fits, fits_failed = split(fits_all)
     if fits_all:
-        print("## Delta_inf vs the corrected fits of NOTES.md (Roelands + Dowson-Higginson, alpha_ref = 2.2e-8)\n")
+        print("## Delta_inf vs the corrected fits of docs/physics_conventions.md "
+              "(Roelands + Dowson-Higginson, alpha_ref = 2.2e-8)\n")
         for k, tol in ((1.0, 0.01), (0.22, 0.03), (0.05, 0.03)):
             sub = [r for r in fits if abs(r["kappa"] - k) < 1e-12]
             if not sub:

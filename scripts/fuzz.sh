@@ -3,6 +3,7 @@
 # each by default. The committed seed corpus is tests/fuzz/corpus/{config,table}; new inputs found go to
 # build/fuzz/corpus_* (not committed). usage: scripts/fuzz.sh [runs]
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 runs="${1:-100000}"
 ./scripts/install_deps.sh

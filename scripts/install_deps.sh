@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Install every build and script dependency from Debian's archive. Idempotent: packages already
 # present are skipped, so a second run does no network access.
+# usage: scripts/install_deps.sh   (no arguments; uses sudo when not run as root)
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 
 packages=(
   build-essential cmake pkg-config git

@@ -25,6 +25,7 @@
 # jobs) 2194 s. (2026-12-17) the impedance section (96 cases x 6 w, 65^2) with --add-impedance: see README.
 # A full regeneration with the current config (572 damping jobs) takes about 4290 s + 4.2 h + the impedance.
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 ranks="$(nproc)"
 if [ $# -gt 0 ] && [[ "$1" =~ ^[0-9]+$ ]]; then ranks="$1"; shift; fi
@@ -32,6 +33,7 @@ table=configs/tables/ehl_default.h5
 extra=()
 for a in "$@"; do
     case "$a" in
+        -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
         --resume) extra+=(--resume) ;;
         --damping-only) extra+=(--stiffness-from "$table" --impedance-from "$table") ;;
         --add-damping) extra+=(--stiffness-from "$table" --damping-from "$table" --impedance-from "$table") ;;

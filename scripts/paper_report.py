@@ -24,7 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 _spec = importlib.util.spec_from_file_location("plot_tables", os.path.join(HERE, "plot_tables.py"))
 _pt = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(_pt)
-delta_fit = _pt.fit  # the paper's corrected fits, eqs 6, 23-26 (NOTES.md)
+delta_fit = _pt.fit  # the paper's corrected fits, eqs 6, 23-26 (docs/physics_conventions.md, Corrected equations)
 
 TABLE1 = [("tilting", 0.8), ("axial", 3.3), ("radial", 9.0), ("flexural out-of-plane", 11.8),
           ("flexural in-plane", 12.7)]  # kHz, 60 N axial, 0 rpm
@@ -76,10 +76,11 @@ def read_csv(path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("dir")
-    ap.add_argument("--quick", type=int, default=0)
-    ap.add_argument("--total-s", type=float, default=None)
-    ap.add_argument("--table", default=None)
+    ap.add_argument("dir", help="output directory of scripts/reproduce_paper.sh (its --out)")
+    ap.add_argument("--quick", type=int, default=0, help="1 for a --quick run (coarse grids), 0 for full (default 0)")
+    ap.add_argument("--total-s", type=float, default=None, help="total run time [s] to state in the report")
+    ap.add_argument("--table", default=None, help="EHL table (HDF5) the run used: its nodes are compared with the "
+                    "fits, and its damping section gives the Figure 8 points when DIR/ehl/fig8.jsonl is absent")
     a = ap.parse_args()
     d = a.dir
     key = {}
@@ -93,8 +94,9 @@ def main():
               f"Generated {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC, commit {commit}, "
               f"{platform.node()} ({os.cpu_count()} cores)"
               + (f", total {a.total_s:.0f} s" if a.total_s is not None else "") + ".\n")
-    md.append("Paper values are read from the scanned paper (NOTES.md lists its errata); the 6202 geometry is "
-              "NOTES.md's reconstruction (the paper does not give it), so differences of some percent in the "
+    md.append("Paper values are read from the scanned paper (its errata: docs/physics_conventions.md, Corrected "
+              "equations); the 6202 geometry is a reconstruction (the paper does not give it; "
+              "docs/physics_conventions.md, Reference bearing 6202), so differences of some percent in the "
               "structural numbers are expected. Nothing here is tuned to the paper.\n")
     table = a.table
     if table:
@@ -209,7 +211,7 @@ def main():
             md.append(f"| {M_:.4g} | {L_:g} | {C_:.3g} | {e_:.2g} | {eq11(M_, L_):.3g} | {q:.3g} | {s_} |")
         md.append(f"\nours / eq 11 over {len(rs)} points: {min(rs):.3g} .. {max(rs):.3g}"
                   + (f"; over the {len(rs_in)} points with M <= 500: {min(rs_in):.3g} .. {max(rs_in):.3g}" if rs_in else "")
-                  + " (issue 6 target: within 30 % for M in [20, 500], L in [0, 10]).\n")
+                  + " (acceptance target: within 30 % for M in [20, 500], L in [0, 10]).\n")
 
     # --- Figure 10 numbers
     sw = read_csv(os.path.join(d, "bearing", "sweep", "sweep.csv"))

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of `bearing_sim transient` results (issue 7; paper section 6.2, Figure 13).
+"""Plots of `bearing_sim transient` results (paper section 6.2, Figure 13).
 
 Usage: scripts/plot_transient.py <result dir with transient.h5> [--out DIR] [--mode LABEL] [--window W]
 

@@ -4,7 +4,9 @@
 # (Figures 10-12, with plots; Figure 10 also with the contacts' dynamic stiffness), the modal damping vs
 # speed (constant contact dampers and C(w) at each mode's frequency) and the rigid-ring contact report.
 # Results go to results/6202/.
+# usage: scripts/quickstart.sh   (no arguments)
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
 ./scripts/build.sh release

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Refit the damping C of an `ehl_tables transient --out run.h5` file with another EHL spring (issue 6).
+"""Refit the damping C of an `ehl_tables transient --out run.h5` file with another EHL spring.
 
 usage: scripts/refit_damping.py RUN.h5 [--variants] [--csv OUT.csv]
 
@@ -24,7 +24,7 @@ import numpy as np
 
 
 def eq6_delta_inf(M, L):
-    """Corrected eq 6 (NOTES.md): Delta_inf = 1 - p(L) M^q(L), kappa = 1."""
+    """Corrected eq 6 (docs/physics_conventions.md, Corrected equations): Delta_inf = 1 - p(L) M^q(L), kappa = 1."""
     p = ((4.0 - 0.2 * L) ** 7 + (3.5 + 0.1 * L) ** 7) ** (1.0 / 7.0)
     q = -(0.6 + 0.6 * (L + 3.0) ** -0.5)
     return 1.0 - p * M ** q, -p * q * M ** q  # value, d/d ln M

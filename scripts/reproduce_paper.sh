@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reproduces every table and figure of Wijnant, Wensing & van Nijen (1999) with this project and writes the
-# side-by-side report (issue 9).
+# side-by-side report.
 #
 # usage: scripts/reproduce_paper.sh [--quick] [--out DIR] [--sweep] [--build DIR] [--ranks N]
 #   --quick      coarse grids (steady 129^2, transient 65^2, no error estimates, 13 speeds): a few minutes

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Example SLURM job for an EHL table sweep (issue 5). Submit with
+# Example SLURM job for an EHL table sweep. Submit with
 #   sbatch scripts/slurm_sweep.sh configs/sweep_default.toml /scratch/$USER/ehl_default.h5
 # A job killed by the scheduler (time limit, preemption) loses only the cases in flight: the script
 # resumes automatically when the table's journal exists, so resubmitting the same command continues.
@@ -10,6 +10,7 @@
 #SBATCH --output=ehl-sweep-%j.log
 #SBATCH --requeue
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#SBATCH/ { exit } NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 config="${1:?usage: slurm_sweep.sh <sweep.toml> <table.h5>}"
 table="${2:?usage: slurm_sweep.sh <sweep.toml> <table.h5>}"
 exe="${EHL_TABLES:-$(dirname "$0")/../build/release/ehl_tables/ehl_tables}"

@@ -32,8 +32,9 @@ def modes(sim, config, sets):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--sim", default="build/release/bearing_sim/bearing_sim")
-    ap.add_argument("--config", default="configs/6202.toml")
+    ap.add_argument("--sim", default="build/release/bearing_sim/bearing_sim",
+                    help="bearing_sim executable (default build/release/bearing_sim/bearing_sim)")
+    ap.add_argument("--config", default="configs/6202.toml", help="bearing config (default configs/6202.toml)")
     a = ap.parse_args()
     variants = [
         ("defaults (P_d 10 um, shoulder 30.4 mm, D 5.953 mm)", []),

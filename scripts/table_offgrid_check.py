@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Interpolation accuracy of a table against direct solves (issue 5, item 6): at 20 off-grid points of the
+"""Interpolation accuracy of a table against direct solves: at 20 off-grid points of the
 range a 6202 sees (M 30-3000, L 2.5-17, kappa 0.075-0.22, plus 4 circular points), `ehl_tables lookup` vs
 `ehl_tables solve` with the table's own grid rule and closure. Target: |difference| <= 0.005 in Delta_inf.
 
@@ -23,9 +23,12 @@ def run(cmd):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--table", default="configs/tables/ehl_default.h5")
-    ap.add_argument("--exe", default="build/release/ehl_tables/ehl_tables")
-    ap.add_argument("--tol", type=float, default=0.005)
+    ap.add_argument("--table", default="configs/tables/ehl_default.h5",
+                    help="EHL table to check (default configs/tables/ehl_default.h5)")
+    ap.add_argument("--exe", default="build/release/ehl_tables/ehl_tables",
+                    help="ehl_tables executable (default build/release/ehl_tables/ehl_tables)")
+    ap.add_argument("--tol", type=float, default=0.005,
+                    help="largest allowed |table - solve| in Delta_inf (default 0.005)")
     a = ap.parse_args()
     info, err = run([a.exe, "info", a.table, "--json"])
     if info is None:

@@ -2,9 +2,10 @@
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset `asan`).
 # usage: scripts/test_sanitizers.sh [ctest args...]
 # Leak checking is on for our code; Open MPI's and HDF5's own one-time allocations at exit are
-# suppressed (scripts/lsan.supp), and off for the MPI tests (see below). UBSan stops at the first error
-# (-fno-sanitize-recover).
+# suppressed (scripts/lsan.supp), and off for the MPI tests (LSan cannot name the stacks of Open MPI's
+# unloaded plugins). UBSan stops at the first error (-fno-sanitize-recover).
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 start=$(date +%s)
 ./scripts/install_deps.sh

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Table 2 of the paper (modal damping of the DGBB 6202 at 100 N axial, c = 100 N s/m per contact) with
-# the transient analysis (issue 7), side by side with the paper, plus Figure 13 and the small-amplitude
+# the transient analysis, side by side with the paper, plus Figure 13 and the small-amplitude
 # energy check of the undamped bearing. Measured, not tuned: the defaults of configs/6202.toml.
 #   1. 0.5 s at 200 kHz (the [transient] defaults): results/6202_table2/
 #   2. 11 s (0.5 s discarded), 2^19-sample segments (0.38 Hz), 1e-6 N: results/6202_table2_long/
@@ -8,6 +8,7 @@
 #   3. bench_transient energy: undamped, dry (0 rpm), 1e5 steps
 # usage: scripts/transient_table2.sh [build dir]   (default build/release; ~5 min on one core)
 set -euo pipefail
+case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 build="${1:-build/release}"
 sim="$build/bearing_sim/bearing_sim"

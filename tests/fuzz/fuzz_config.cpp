@@ -1,4 +1,4 @@
-// libFuzzer harness for the strict TOML config layer (issue 8): arbitrary bytes as a bearing_sim config
+// libFuzzer harness for the strict TOML config layer: arbitrary bytes as a bearing_sim config
 // (first byte even) or an ehl_tables sweep config (odd). Only common::Error may escape the parsers; any
 // other exception, crash or sanitizer report is a bug.
 #include "bearing_sim/config/bearing_config.hpp"

@@ -1,8 +1,8 @@
-// libFuzzer harness for the EHL table reader (issue 8): arbitrary bytes written to a file and read as a
+// libFuzzer harness for the EHL table reader: arbitrary bytes written to a file and read as a
 // contact table, then interpolated. Only common::Error may escape; any other exception, crash or
 // sanitizer report is a bug (in this project's reader or in the HDF5 library it drives).
-#include "common/table/ehl_table.hpp"
 #include "common/core/error.hpp"
+#include "common/table/ehl_table.hpp"
 #include "common/table/table_contact_law.hpp"
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Regression check of the quick paper reproduction (issue 9): every golden value of paper_golden.json must be
+"""Regression check of the quick paper reproduction: every golden value of paper_golden.json must be
 present in DIR/key_numbers.json and within its tolerance (|ours - golden| <= abs + rel * |golden|).
 
 usage: check_paper.py DIR/key_numbers.json paper_golden.json
@@ -13,6 +13,9 @@ import sys
 
 
 def main():
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0)
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     ours = json.load(open(sys.argv[1]))
