@@ -9,13 +9,16 @@ Walks REFERENCE and compares every file with the one at the same relative path i
   *.json, *.jsonl       every key and value, recursively; run-time keys (wall/cpu seconds, timings,
                         version, commit, the effective config and the command line's overrides) skipped
   *.h5                  every dataset (numbers within rtol/atol) and attribute, except provenance
-                        attributes (version, git commit, effective config, overrides, creation time)
-  *.txt, *.md, *.log    line by line with the numbers of each line compared within rtol/atol; lines
-                        with wall-clock times, dates or provenance skipped
+                        attributes (version, git commit, effective config, overrides, creation time) and
+                        the run-time ones of the JSON files
+  *.txt, *.md, *.log    line by line with the numbers of each line compared within rtol/atol and runs of
+                        blanks taken as one (table alignment follows the column names); lines with
+                        wall-clock times, dates or provenance skipped
   *.toml                effective configurations: compared without their provenance comment lines
   *.png                 present in both (images are not compared pixel by pixel)
 --renames FILE: a JSON object {"old name": "new name", ...} applied to CSV column names, JSON keys, HDF5
-paths and words of text lines of REFERENCE before comparing (for an intended renaming of an output field).
+paths (a whole path, or each of its components), HDF5 attribute names and words of text lines of
+REFERENCE before comparing (for an intended renaming of an output field).
 Exit code 0 when every file matches, 1 otherwise (the differences are listed), 2 on bad arguments.
 """
 import argparse
@@ -28,7 +31,8 @@ import sys
 NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
 RUNTIME_KEYS = {"wall_s", "cpu_s", "elapsed_s", "version", "git_commit", "commit", "effective_config",
                 "set", "config_overrides", "created", "timings", "total_s", "time_s", "solve_s",
-                "wall_time_s", "cpu_time_s", "build_s", "ring_build_s", "newmark_s", "created_utc"}
+                "wall_time_s", "cpu_time_s", "build_s", "ring_build_s", "newmark_s", "created_utc",
+                "steps_per_s"}
 PROVENANCE_ATTRS = {"version", "git_commit", "effective_config", "config_overrides", "created",
                     "created_utc", "program", "command_line", "commit", "hostname"}
 TIME_LINE = re.compile(r"(elapsed|ETA|wall|cpu time|\bin [0-9.]+ ?s\b|[0-9.]+ s\)|\bseconds?\b|"
@@ -62,6 +66,17 @@ class Diff:
 
 def renamed(name, renames):
     return renames.get(name, name)
+
+
+def renamed_path(path, renames):
+    if path in renames:
+        return renames[path]
+    return "/".join(renames.get(c, c) for c in path.split("/"))
+
+
+def same_words(line):
+    """A line with its numbers as '#' and every run of blanks as one space."""
+    return " ".join(NUMBER.sub("#", line).split())
 
 
 def rename_words(line, renames):
@@ -157,7 +172,7 @@ def compare_lines(path, la, lb, d):
     if len(la) != len(lb):
         d.note(f"{path}: {len(la)} vs {len(lb)} lines (timing lines excluded)")
     for i, (x, y) in enumerate(zip(la, lb), start=1):
-        if NUMBER.sub("#", x) != NUMBER.sub("#", y):
+        if same_words(x) != same_words(y):
             d.note(f"{path}: line {i} differs:\n    - {x}\n    + {y}")
             continue
         for u, v in zip(NUMBER.findall(x), NUMBER.findall(y)):
@@ -188,7 +203,7 @@ def compare_h5(path, a_path, b_path, d, renames):
         return items
 
     def attrs(obj):
-        return {k: obj.attrs[k] for k in obj.attrs if k not in PROVENANCE_ATTRS}
+        return {k: obj.attrs[k] for k in obj.attrs if k not in PROVENANCE_ATTRS and k not in RUNTIME_KEYS}
 
     def same_value(where, x, y):
         if isinstance(x, bytes):
@@ -227,7 +242,7 @@ def compare_h5(path, a_path, b_path, d, renames):
             d.note(f"{where}: values differ")
 
     with h5py.File(a_path, "r") as fa, h5py.File(b_path, "r") as fb:
-        ia = {renamed(k, renames): v for k, v in collect(fa).items()}
+        ia = {renamed_path(k, renames): v for k, v in collect(fa).items()}
         ib = collect(fb)
         for name in sorted(set(ia) | set(ib)):
             if name not in ia or name not in ib:
