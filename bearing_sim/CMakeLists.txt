@@ -33,16 +33,19 @@ add_library(bearing
   transient/frf.cpp
   transient/modal_damping.cpp
   transient/transient_analysis.cpp
+  io/output_fields.cpp
   io/results_io.cpp)
 target_include_directories(bearing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bearing
   PUBLIC common Eigen3::Eigen ehlb::options
   PRIVATE ehlb_hdf5 nlohmann_json::nlohmann_json PkgConfig::FFTW3)
 
-# bearing_sim: run | static | modes | sweep | transient | contact | keys
+# bearing_sim: run | static | modes | sweep | transient | contact | keys | fields
 add_executable(bearing_sim
   app/main.cpp
+  app/app_common.cpp
   app/bearing_sim_app.cpp
+  app/bearing_contact_app.cpp
   app/bearing_transient_app.cpp)
 target_link_libraries(bearing_sim PRIVATE bearing ehlb_hdf5 CLI11::CLI11 nlohmann_json::nlohmann_json
   PkgConfig::FFTW3 ehlb::options)

@@ -74,10 +74,10 @@ def fig5(contact, out):
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for rpm in np.unique(a["speed_rpm"]):
         s = a[a["speed_rpm"] == rpm]
-        ax.plot(s["approach_m"] * 1e6, s["stiffness_ehl_N_per_m"] / 1e6, "-",
+        ax.plot(s["approach_m"] * 1e6, s["k_ehl_N_per_m"] / 1e6, "-",
                 label=f"EHL, {rpm:g} rpm (L = {s['L'][0]:.1f})")
     s = a[a["speed_rpm"] == a["speed_rpm"][0]]
-    ax.plot(s["approach_m"] * 1e6, s["stiffness_dry_N_per_m"] / 1e6, "k--", label="dry (Hertz)")
+    ax.plot(s["approach_m"] * 1e6, s["k_dry_N_per_m"] / 1e6, "k--", label="dry (Hertz)")
     # the paper's window: negative approaches (film thicker than the elastic approach) down to about the
     # largest positive one; at vanishing load the EHL approach goes far negative (thick film) with ~0 stiffness
     amax = float(np.max(a["approach_m"])) * 1e6

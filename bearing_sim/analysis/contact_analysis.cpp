@@ -2,12 +2,12 @@
 
 #include "bearing_sim/contact/contact_law_builder.hpp"
 #include "bearing_sim/contact/kinematics.hpp"
+#include "bearing_sim/io/output_fields.hpp"
 #include "common/physics/contact_law.hpp"
 #include "common/physics/ehl_fits.hpp"
 #include "common/physics/moes.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace bearing {
 
@@ -92,35 +92,31 @@ std::vector<StiffnessPoint> stiffness_curve(const BearingConfig& cfg, double alp
     return v;
 }
 
-namespace {
-double deg(double rad) {
-    return rad * 180.0 / std::numbers::pi;
-}
-} // namespace
-
 common::Table static_table(const ContactAnalysis& a) {
-    common::Table t({"race", "alpha_deg", "Q_N", "Rx_m", "Ry_m", "kappa", "a_m", "b_m", "p_h_Pa",
-                     "approach_m", "k_dry_N_per_m"});
-    for (const auto& c : a.contacts)
+    using namespace field;
+    common::Table t({race.name, alpha.name, Q.name, Rx.name, Ry.name, kappa.name, field::a.name, b.name,
+                     p_h.name, approach.name, k_dry.name});
+    for (const auto& s : a.contacts)
         t.row()
-            .add(c.race)
+            .add(s.race)
             .add(deg(a.dry.contact_angle))
             .add(a.dry.ball_load)
-            .add(c.Rx)
-            .add(c.Ry)
-            .add(c.kappa)
-            .add(c.a)
-            .add(c.b)
-            .add(c.p_h)
-            .add(c.approach)
-            .add(c.stiffness);
+            .add(s.Rx)
+            .add(s.Ry)
+            .add(s.kappa)
+            .add(s.a)
+            .add(s.b)
+            .add(s.p_h)
+            .add(s.approach)
+            .add(s.stiffness);
     return t;
 }
 
 common::Table speed_table(const ContactAnalysis& a) {
-    common::Table t({"speed_rpm", "race", "u_s_m_per_s", "M", "L", "delta_inf", "approach_ehl_m",
-                     "k_dry_N_per_m", "k_ehl_N_per_m", "C_eq11", "C", "c_Ns_per_m", "alpha_ehl_deg",
-                     "Q_ehl_N", "fit_flags"});
+    using namespace field;
+    common::Table t({speed.name, race.name, u_s.name, M.name, L.name, delta_inf.name, approach_ehl.name,
+                     k_dry.name, k_ehl.name, C_eq11.name, C.name, c.name, alpha_ehl.name, Q_ehl.name,
+                     flags.name});
     for (const auto& r : a.rows)
         t.row()
             .add(r.speed_rpm)

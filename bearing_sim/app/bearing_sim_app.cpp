@@ -1,167 +1,27 @@
 #include "bearing_sim/app/bearing_sim_app.hpp"
 
 #include "bearing_sim/analysis/bearing_analysis.hpp"
-#include "bearing_sim/config/bearing_config.hpp"
-#include "bearing_sim/analysis/contact_analysis.hpp"
-#include "bearing_sim/io/results_io.hpp"
+#include "bearing_sim/app/app_common.hpp"
+#include "bearing_sim/app/bearing_contact_app.hpp"
 #include "bearing_sim/app/bearing_transient_app.hpp"
+#include "bearing_sim/config/bearing_config.hpp"
+#include "bearing_sim/io/output_fields.hpp"
+#include "bearing_sim/io/results_io.hpp"
 #include "common/core/error.hpp"
-#include "common/io/output.hpp"
 #include "common/core/version.hpp"
+#include "common/io/output.hpp"
+#include "common/physics/contact_law.hpp"
 
 #include <CLI/CLI.hpp>
 #include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <functional>
 #include <iostream>
-#include <nlohmann/json.hpp>
-#include <numbers>
 #include <optional>
-#include <unistd.h>
 
 namespace bearing {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Options shared by the analysis subcommands.
-struct CommonOptions {
-    std::string config;
-    std::vector<std::string> overrides;
-    std::string out;
-    bool json = false;
-};
-
-void add_common(CLI::App* sub, CommonOptions& o) {
-    sub->add_option("config", o.config, "bearing config file (TOML), e.g. configs/6202.toml")
-        ->required()
-        ->check(CLI::ExistingFile);
-    sub->add_option("--set", o.overrides,
-                    "override a config key: --set operating.axial_load=100 (repeatable)")
-        ->allow_extra_args(false)
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    sub->add_option("--out", o.out, "output directory (default: output.directory of the config)");
-    sub->add_flag("--json", o.json,
-                  "print the result as one JSON object on stdout (progress goes to stderr)");
-}
-
-double deg(double rad) {
-    return rad * 180.0 / std::numbers::pi;
-}
-
-int run_contact(const CommonOptions& o) {
-    const BearingConfig cfg = load_bearing_config(o.config, o.overrides);
-    const fs::path out = o.out.empty() ? fs::path(cfg.output_directory) : fs::path(o.out);
-    std::ostream& log = o.json ? std::cerr : std::cout;
-    log << provenance(cfg, "contact") << "\n";
-    log << "case " << cfg.name << ": Z = " << cfg.geometry.balls << ", D = " << cfg.geometry.ball_diameter
-        << " m, d_m = " << cfg.geometry.pitch_diameter << " m, P_d = " << cfg.geometry.radial_clearance
-        << " m, F_a = " << cfg.operating.axial_load << " N, eta0 = " << cfg.lubricant.eta0
-        << " Pa s, alpha = " << cfg.lubricant.alpha << " 1/Pa (EHL law: "
-        << (cfg.contact.model == ContactModel::ehl_table ? "table " + cfg.contact.table_path
-                                                         : std::string("paper's corrected fits"))
-        << ")\n";
-
-    const ContactAnalysis a = run_contact_analysis(cfg);
-    const common::Table st = static_table(a);
-    const common::Table sp = speed_table(a);
-
-    common::Table curve({"speed_rpm", "approach_m", "force_ehl_N", "stiffness_ehl_N_per_m", "force_dry_N",
-                         "stiffness_dry_N_per_m", "L"});
-    for (double rpm : {1000.0, 6000.0, cfg.sweep.max_rpm}) {
-        if (rpm <= 0.0) continue;
-        for (const auto& p : stiffness_curve(cfg, a.dry.contact_angle, a.dry.ball_load, rpm, 61))
-            curve.row()
-                .add(p.speed_rpm)
-                .add(p.approach)
-                .add(p.force_ehl)
-                .add(p.stiffness_ehl)
-                .add(p.force_dry)
-                .add(p.stiffness_dry)
-                .add(p.L);
-    }
-    common::ensure_output_directory(out);
-    const std::string header =
-        provenance(cfg, "contact") + "\nrigid rings, pure axial load, Harris equilibrium";
-    common::write_text_atomic(
-        out / "contact_stiffness.csv",
-        curve.csv(header + "\ninner contact stiffness vs approach (Figure 5), EHL and dry"));
-    common::write_text_atomic(out / "contact_static.csv", st.csv(header));
-    common::write_text_atomic(out / "contact_speed.csv",
-                              sp.csv(header +
-                                     "\nper speed: EHL quantities at the dry-equilibrium ball load and "
-                                     "contact angle; C_eq11: eq 11; C, c: the damping of the configured "
-                                     "law (eq 9; fit_flags bit 16: eq 11 fallback, no table value); "
-                                     "alpha_ehl, Q_ehl: rigid-ring equilibrium with EHL contacts"));
-    write_effective_config(out, cfg, "contact");
-
-    if (o.json) {
-        nlohmann::json j;
-        j["command"] = "contact";
-        j["version"] = common::program_version();
-        j["commit"] = common::git_commit();
-        j["config"] = cfg.raw.source();
-        j["set"] = cfg.overrides;
-        j["contact_angle_deg"] = deg(a.dry.contact_angle);
-        j["free_contact_angle_deg"] = deg(a.dry.free_angle);
-        j["ball_load_N"] = a.dry.ball_load;
-        j["axial_stiffness_N_per_m"] = a.dry.axial_stiffness;
-        for (const auto& c : a.contacts)
-            j["contacts"].push_back({{"race", c.race},
-                                     {"Rx_m", c.Rx},
-                                     {"Ry_m", c.Ry},
-                                     {"kappa", c.kappa},
-                                     {"a_m", c.a},
-                                     {"b_m", c.b},
-                                     {"p_h_Pa", c.p_h},
-                                     {"approach_m", c.approach},
-                                     {"stiffness_N_per_m", c.stiffness}});
-        for (const auto& r : a.rows)
-            j["speeds"].push_back({{"speed_rpm", r.speed_rpm},
-                                   {"race", r.race},
-                                   {"u_s_m_per_s", r.u_s},
-                                   {"M", r.M},
-                                   {"L", r.L},
-                                   {"delta_inf", r.delta_inf},
-                                   {"stiffness_dry_N_per_m", r.stiffness_dry},
-                                   {"stiffness_ehl_N_per_m", r.stiffness_ehl},
-                                   {"C_eq11", r.C_eq11},
-                                   {"C", r.C},
-                                   {"c_Ns_per_m", r.c},
-                                   {"alpha_ehl_deg", deg(r.alpha_ehl)},
-                                   {"Q_ehl_N", r.load_ehl},
-                                   {"flags", r.flags}});
-        j["output_directory"] = out.string();
-        std::cout << j.dump(2) << "\n";
-    } else {
-        std::cout << "\nDry rigid-ring equilibrium: contact angle " << deg(a.dry.contact_angle)
-                  << " deg (free " << deg(a.dry.free_angle) << " deg), ball load " << a.dry.ball_load
-                  << " N, axial shift " << a.dry.axial_shift << " m, axial stiffness "
-                  << a.dry.axial_stiffness << " N/m\n\n"
-                  << st.pretty() << "\nLubricated contacts over speed (contact law "
-                  << to_string(cfg.contact.model == ContactModel::dry ? ContactModel::ehl_fit
-                                                                      : cfg.contact.model)
-                  << ", damping "
-                  << to_string(cfg.contact.damping == ContactDamping::table ? ContactDamping::table
-                                                                            : ContactDamping::eq11)
-                  << "; C_eq11: the paper's eq 11; C, c: the "
-                  << "damping the law uses, eq 9 - flag 16: eq 11 fallback where the table has none):\n"
-                  << sp.pretty(4);
-        if (!a.skipped_speeds.empty())
-            std::cout << "(speed 0 rpm: no entrainment, the contacts are dry - see the static table)\n";
-    }
-    log << "wrote " << (out / "contact_static.csv").string() << ", " << (out / "contact_speed.csv").string()
-        << ", " << (out / "contact_stiffness.csv").string() << ", "
-        << (out / "effective_config.toml").string() << "\n";
-    return 0;
-}
-
-fs::path output_dir(const CommonOptions& o, const BearingConfig& cfg) {
-    return o.out.empty() ? fs::path(cfg.output_directory) : fs::path(o.out);
-}
 
 void echo_run(std::ostream& log, const BearingConfig& cfg, const std::string& command,
               const OuterRing& ring) {
@@ -173,57 +33,36 @@ void echo_run(std::ostream& log, const BearingConfig& cfg, const std::string& co
         << ring.description() << "\n";
 }
 
-nlohmann::json static_json(const BearingModel& model, const StaticResult& s) {
-    nlohmann::json j;
-    j["speed_rpm"] = model.speed_rpm();
-    j["axial_stiffness_N_per_m"] = s.axial_stiffness;
-    j["axial_displacement_m"] = s.axial_displacement;
-    j["newton_iterations"] = s.iterations;
-    for (const auto& b : s.balls)
-        j["balls"].push_back({{"theta_deg", deg(b.theta)},
-                              {"alpha_inner_deg", deg(b.inner.angle)},
-                              {"alpha_outer_deg", deg(b.outer.angle)},
-                              {"load_inner_N", b.inner.force},
-                              {"load_outer_N", b.outer.force},
-                              {"approach_inner_m", b.inner.approach},
-                              {"approach_outer_m", b.outer.approach},
-                              {"damping_inner_Ns_per_m", b.inner.damping},
-                              {"damping_outer_Ns_per_m", b.outer.damping},
-                              {"flags_inner", b.inner.flags},
-                              {"flags_outer", b.outer.flags}});
-    const ContactNotes notes = contact_notes(s.balls);
-    j["contact_notes"] = {{"inner", notes.inner}, {"outer", notes.outer}};
-    return j;
-}
+// --- static ----------------------------------------------------------------------------------------------
 
-nlohmann::json modes_json(const BearingModel& model, const std::vector<BearingMode>& modes) {
-    const ModalDamping damping = model.config().analysis.modal_damping;
+nlohmann::json static_json(const BearingModel& model, const StaticResult& s) {
+    using namespace field;
     nlohmann::json j;
-    j["speed_rpm"] = model.speed_rpm();
-    j["modes"] = nlohmann::json::array();
-    for (const auto& m : modes) {
-        nlohmann::json e{{"f_hz", m.f_hz},
-                         {"label", m.label},
-                         {"harmonic", m.harmonic},
-                         {"ball_energy_fraction", m.ball_fraction}};
-        if (m.dynamic_iterations > 0) {
-            e["f_static_hz"] = m.static_f_hz;
-            e["dynamic_iterations"] = m.dynamic_iterations;
-            e["dynamic_notes"] = common::describe_contact_flags(m.dynamic_flags);
-        }
-        if (damping != ModalDamping::none) {
-            e["zeta"] = std::isfinite(m.zeta) ? nlohmann::json(m.zeta) : nlohmann::json(nullptr);
-            if (damping == ModalDamping::dynamic)
-                e["damping_notes"] = common::describe_contact_flags(m.damping_flags);
-        }
-        j["modes"].push_back(std::move(e));
-    }
+    j[speed.name] = model.speed_rpm();
+    j[axial_stiffness.name] = s.axial_stiffness;
+    j[axial_displacement.name] = s.axial_displacement;
+    j[newton_iterations.name] = s.iterations;
+    for (const auto& b : s.balls)
+        j["balls"].push_back({{theta.name, deg(b.theta)},
+                              {alpha_inner.name, deg(b.inner.angle)},
+                              {alpha_outer.name, deg(b.outer.angle)},
+                              {Q_inner.name, b.inner.force},
+                              {Q_outer.name, b.outer.force},
+                              {approach_inner.name, b.inner.approach},
+                              {approach_outer.name, b.outer.approach},
+                              {c_inner.name, b.inner.damping},
+                              {c_outer.name, b.outer.damping},
+                              {flags_inner.name, b.inner.flags},
+                              {flags_outer.name, b.outer.flags}});
+    const ContactNotes notes = bearing::contact_notes(s.balls);
+    j[field::contact_notes.name] = {{"inner", notes.inner}, {"outer", notes.outer}};
     return j;
 }
 
 void print_static(std::ostream& os, const StaticResult& s) {
-    common::Table t({"ball", "theta_deg", "alpha_in_deg", "alpha_out_deg", "Q_in_N", "Q_out_N", "delta_in_m",
-                     "delta_out_m"});
+    using namespace field;
+    common::Table t({ball.name, theta.name, alpha_inner.name, alpha_outer.name, Q_inner.name, Q_outer.name,
+                     approach_inner.name, approach_outer.name});
     for (std::size_t i = 0; i < s.balls.size(); ++i) {
         const auto& b = s.balls[i];
         t.row()
@@ -240,9 +79,34 @@ void print_static(std::ostream& os, const StaticResult& s) {
        << " N): axial stiffness " << s.axial_stiffness << " N/m, mean axial ring displacement "
        << s.axial_displacement << " m\n"
        << t.pretty();
-    const ContactNotes notes = contact_notes(s.balls);
+    const ContactNotes notes = bearing::contact_notes(s.balls);
     if (!notes.inner.empty()) os << "inner contacts: " << notes.inner << "\n";
     if (!notes.outer.empty()) os << "outer contacts: " << notes.outer << "\n";
+}
+
+// --- modes -----------------------------------------------------------------------------------------------
+
+nlohmann::json modes_json(const std::vector<BearingMode>& modes, ModalDamping damping) {
+    using namespace field;
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& m : modes) {
+        nlohmann::json e{{f.name, m.f_hz},
+                         {label.name, m.label},
+                         {harmonic.name, m.harmonic},
+                         {ball_energy_fraction.name, m.ball_fraction}};
+        if (m.dynamic_iterations > 0) {
+            e[f_static.name] = m.static_f_hz;
+            e[dynamic_iterations.name] = m.dynamic_iterations;
+            e[dynamic_notes.name] = common::describe_contact_flags(m.dynamic_flags);
+        }
+        if (damping != ModalDamping::none) {
+            e[zeta.name] = json_number(m.zeta);
+            if (damping == ModalDamping::dynamic)
+                e[damping_notes.name] = common::describe_contact_flags(m.damping_flags);
+        }
+        j.push_back(std::move(e));
+    }
+    return j;
 }
 
 void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool ring_only,
@@ -254,9 +118,10 @@ void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool r
         flags |= m.dynamic_flags;
         dflags |= m.damping_flags;
     }
-    std::vector<std::string> cols{"mode", "f_hz", "label", "harmonic", "ball_energy"};
-    if (dynamic) cols.push_back("f_static_hz");
-    if (damping != ModalDamping::none) cols.push_back("zeta");
+    std::vector<std::string> cols{field::mode.name, field::f.name, field::label.name, field::harmonic.name,
+                                  field::ball_energy_fraction.name};
+    if (dynamic) cols.push_back(field::f_static.name);
+    if (damping != ModalDamping::none) cols.push_back(field::zeta.name);
     common::Table t(cols);
     int k = 0;
     for (const auto& m : modes) {
@@ -282,122 +147,163 @@ void print_modes(std::ostream& os, const std::vector<BearingMode>& modes, bool r
            << (dflags ? ": " + common::describe_contact_flags(dflags) : std::string()) << "\n";
 }
 
-/// Progress lines on stderr ("done/total, ETA").
-std::function<void(int, int)> progress_printer(const std::string& what) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const bool tty = ::isatty(2) != 0;
-    return [=](int done, int total) {
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double eta = done > 0 ? el / done * (total - done) : 0.0;
-        std::fprintf(stderr, "%s%s %d/%d, %.1f s elapsed, ETA %.1f s%s", tty ? "\r" : "", what.c_str(), done,
-                     total, el, eta, tty && done < total ? "" : "\n");
-        std::fflush(stderr);
-    };
+// --- sweep -----------------------------------------------------------------------------------------------
+
+double sweep_wall_s(const SweepResult& sw) {
+    double total = 0.0;
+    for (const auto& p : sw.points)
+        total += p.wall_s;
+    return total;
 }
+
+/// Speed, contact angles, inner force and the lubricated/dry ratio of every tracked mode (columns named by
+/// the mode keys).
+void print_sweep(std::ostream& os, const SweepResult& sw) {
+    os << "\nspeed sweep: " << sw.points.size() << " speeds in " << sweep_wall_s(sw)
+       << " s; lubricated/dry ratios:\n";
+    std::vector<std::string> cols{field::speed.name, field::alpha_inner.name, field::alpha_outer.name,
+                                  field::Q_inner.name};
+    for (const auto& k : sw.keys)
+        cols.push_back(k);
+    common::Table r(cols);
+    for (const auto& p : sw.points) {
+        r.row().add(p.speed_rpm).add(deg(p.alpha_inner)).add(deg(p.alpha_outer)).add(p.force_inner);
+        for (std::size_t k = 0; k < sw.keys.size(); ++k)
+            r.add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0);
+    }
+    os << r.pretty(5);
+}
+
+nlohmann::json sweep_json(const SweepResult& sw, const std::vector<std::string>& uncertain) {
+    using namespace field;
+    nlohmann::json j;
+    j[keys.name] = sw.keys;
+    j[field::uncertain_track_mac.name] = bearing::uncertain_track_mac;
+    j[field::uncertain_tracks.name] = uncertain;
+    for (const auto& p : sw.points)
+        j["points"].push_back({{speed.name, p.speed_rpm},
+                               {f_lubricated.name, p.f_lubricated},
+                               {f_dry.name, p.f_dry},
+                               {mac_lubricated.name, p.mac_lubricated},
+                               {mac_dry.name, p.mac_dry},
+                               {mac_lub_dry.name, p.mac_lub_dry},
+                               {label_lubricated.name, p.label_lubricated},
+                               {label_dry.name, p.label_dry},
+                               {alpha_inner.name, deg(p.alpha_inner)},
+                               {alpha_outer.name, deg(p.alpha_outer)},
+                               {alpha_inner_nocf.name, deg(p.alpha_inner_nocf)},
+                               {Q_inner.name, p.force_inner},
+                               {Q_inner_nocf.name, p.force_inner_nocf}});
+    j[wall.name] = sweep_wall_s(sw);
+    return j;
+}
+
+// --- run, static, modes, sweep ---------------------------------------------------------------------------
 
 enum class Task { statics, modes, sweep, run };
 
+/// One analysis command: what it computes, its results and the files to write once everything is
+/// computed (a failed analysis leaves no output).
+struct AnalysisRun {
+    const BearingConfig& cfg;
+    std::shared_ptr<const OuterRing> ring;
+    fs::path out;
+    bool print; ///< tables on stdout (not with --json)
+    nlohmann::json j;
+    std::vector<std::function<void()>> writes;
+    std::optional<BearingModel> model;
+    std::optional<StaticResult> statics;
+    std::vector<BearingMode> modes;
+    std::optional<SweepResult> sweep;
+};
+
+void run_statics_step(AnalysisRun& r) {
+    BearingModel& model = r.model.emplace(r.cfg, r.ring);
+    const StaticResult& s = r.statics.emplace(run_static(model));
+    r.writes.push_back([&r] { write_static(r.out, r.cfg, *r.model, *r.statics); });
+    if (r.print) print_static(std::cout, s);
+    r.j["static"] = static_json(model, s);
+}
+
+void run_modes_step(AnalysisRun& r) {
+    const BearingConfig& cfg = r.cfg;
+    r.modes = solve_modes(*r.model, r.statics->x, cfg.analysis.max_frequency_hz, 1000,
+                          cfg.contact.dynamic_stiffness);
+    if (cfg.analysis.modal_damping != ModalDamping::none)
+        modal_damping(*r.model, r.statics->x, r.modes, cfg.analysis.modal_damping == ModalDamping::dynamic);
+    r.writes.push_back([&r] { write_modes(r.out, r.cfg, *r.model, r.modes); });
+    if (r.print) {
+        std::cout << "\nnatural frequencies below " << cfg.analysis.max_frequency_hz
+                  << " Hz (ball modes omitted; all in modes.csv):\n";
+        print_modes(std::cout, r.modes, true, cfg.analysis.modal_damping);
+    }
+    r.j[field::speed.name] = r.model->speed_rpm();
+    r.j["modes"] = modes_json(r.modes, cfg.analysis.modal_damping);
+}
+
+void run_sweep_step(AnalysisRun& r) {
+    const SweepResult& sw = r.sweep.emplace(run_speed_sweep(r.cfg, r.ring, progress_printer("speed sweep")));
+    r.writes.push_back([&r] { write_sweep(r.out, r.cfg, *r.sweep); });
+    if (r.print) print_sweep(std::cout, sw);
+    const std::vector<std::string> uncertain = uncertain_tracks(sw);
+    for (const auto& w : uncertain)
+        std::cerr << "warning: speed sweep: " << w << "\n";
+    r.j["sweep"] = sweep_json(sw, uncertain);
+}
+
+const char* task_name(Task task) {
+    switch (task) {
+    case Task::statics:
+        return "static";
+    case Task::modes:
+        return "modes";
+    case Task::sweep:
+        return "sweep";
+    case Task::run:
+        break;
+    }
+    return "run";
+}
+
 int run_analysis(const CommonOptions& o, Task task) {
     const BearingConfig cfg = load_bearing_config(o.config, o.overrides);
-    const fs::path out = output_dir(o, cfg);
-    std::ostream& log = o.json ? std::cerr : std::cout;
+    std::ostream& log = log_stream(o);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::shared_ptr<const OuterRing> ring = build_outer_ring(cfg);
+    AnalysisRun r{cfg, build_outer_ring(cfg), output_dir(o, cfg), !o.json, {}, {}, {}, {}, {}, {}};
     const double t_ring = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const std::string name = task == Task::statics ? "static"
-                             : task == Task::modes ? "modes"
-                             : task == Task::sweep ? "sweep"
-                                                   : "run";
-    echo_run(log, cfg, name, *ring);
+    const std::string name = task_name(task);
+    echo_run(log, cfg, name, *r.ring);
     log << "outer ring built in " << t_ring << " s\n";
 
     const bool do_static = task == Task::statics || task == Task::modes ||
                            (task == Task::run && (cfg.analysis.statics || cfg.analysis.modes));
     const bool do_modes = task == Task::modes || (task == Task::run && cfg.analysis.modes);
     const bool do_sweep = task == Task::sweep || (task == Task::run && cfg.analysis.sweep);
-    nlohmann::json j;
-    j["command"] = name;
-    j["version"] = common::program_version();
-    j["commit"] = common::git_commit();
-    j["config"] = cfg.raw.source();
-    j["set"] = cfg.overrides;
-    j["ring"] = ring->description();
-    // Everything is computed before the first file is written: a failed analysis leaves no output.
-    std::vector<std::function<void()>> writes{[&] { write_effective_config(out, cfg, name); }};
-    std::optional<BearingModel> model_store;
-    std::optional<StaticResult> static_store;
-    std::vector<BearingMode> modes_store;
-    std::optional<SweepResult> sweep_store;
-    if (do_static) {
-        BearingModel& model = model_store.emplace(cfg, ring);
-        const StaticResult& s = static_store.emplace(run_static(model));
-        writes.push_back([&] { write_static(out, cfg, *model_store, *static_store); });
-        if (!o.json) print_static(std::cout, s);
-        j["static"] = static_json(model, s);
-        if (do_modes) {
-            auto& modes = modes_store =
-                solve_modes(model, s.x, cfg.analysis.max_frequency_hz, 1000, cfg.contact.dynamic_stiffness);
-            if (cfg.analysis.modal_damping != ModalDamping::none)
-                modal_damping(model, s.x, modes, cfg.analysis.modal_damping == ModalDamping::dynamic);
-            writes.push_back([&] { write_modes(out, cfg, *model_store, modes_store); });
-            if (!o.json) {
-                std::cout << "\nnatural frequencies below " << cfg.analysis.max_frequency_hz
-                          << " Hz (ball modes omitted; all in modes.csv):\n";
-                print_modes(std::cout, modes, true, cfg.analysis.modal_damping);
-            }
-            const nlohmann::json mj = modes_json(model, modes);
-            j["speed_rpm"] = mj["speed_rpm"];
-            j["modes"] = mj["modes"];
-        }
-    }
-    if (do_sweep) {
-        const SweepResult& sw =
-            sweep_store.emplace(run_speed_sweep(cfg, ring, progress_printer("speed sweep")));
-        writes.push_back([&] { write_sweep(out, cfg, *sweep_store); });
-        double total = 0.0;
-        for (const auto& p : sw.points)
-            total += p.wall_s;
-        if (!o.json) {
-            std::cout << "\nspeed sweep: " << sw.points.size() << " speeds in " << total
-                      << " s; lubricated/dry ratios:\n";
-            std::vector<std::string> cols{"speed_rpm", "alpha_in_deg", "alpha_out_deg", "Q_in_N"};
-            for (const auto& k : sw.keys)
-                cols.push_back(k);
-            common::Table r(cols);
-            for (const auto& p : sw.points) {
-                r.row().add(p.speed_rpm).add(deg(p.alpha_inner)).add(deg(p.alpha_outer)).add(p.force_inner);
-                for (std::size_t k = 0; k < sw.keys.size(); ++k)
-                    r.add(p.f_dry[k] > 0 ? p.f_lubricated[k] / p.f_dry[k] : 0.0);
-            }
-            std::cout << r.pretty(5);
-        }
-        const std::vector<std::string> uncertain = uncertain_tracks(sw);
-        for (const auto& w : uncertain)
-            std::cerr << "warning: speed sweep: " << w << "\n";
-        j["sweep"]["keys"] = sw.keys;
-        j["sweep"]["uncertain_track_mac"] = uncertain_track_mac;
-        j["sweep"]["uncertain_tracks"] = uncertain;
-        for (const auto& p : sw.points)
-            j["sweep"]["points"].push_back({{"speed_rpm", p.speed_rpm},
-                                            {"f_lubricated_hz", p.f_lubricated},
-                                            {"f_dry_hz", p.f_dry},
-                                            {"mac_lubricated", p.mac_lubricated},
-                                            {"mac_dry", p.mac_dry},
-                                            {"mac_lub_dry", p.mac_lub_dry},
-                                            {"label_lubricated", p.label_lubricated},
-                                            {"label_dry", p.label_dry},
-                                            {"alpha_inner_deg", deg(p.alpha_inner)},
-                                            {"alpha_outer_deg", deg(p.alpha_outer)},
-                                            {"alpha_inner_nocf_deg", deg(p.alpha_inner_nocf)},
-                                            {"load_inner_N", p.force_inner},
-                                            {"load_inner_nocf_N", p.force_inner_nocf}});
-        j["sweep"]["wall_s"] = total;
-    }
-    common::ensure_output_directory(out);
-    for (const auto& w : writes)
+    r.j = json_header(cfg, name);
+    r.j[field::ring.name] = r.ring->description();
+    r.writes.push_back([&] { write_effective_config(r.out, cfg, name); });
+    if (do_static) run_statics_step(r);
+    if (do_static && do_modes) run_modes_step(r);
+    if (do_sweep) run_sweep_step(r);
+    common::ensure_output_directory(r.out);
+    for (const auto& w : r.writes)
         w();
-    if (o.json) std::cout << j.dump(2) << "\n";
-    log << "results in " << out.string() << "\n";
+    if (o.json) std::cout << r.j.dump(2) << "\n";
+    log << "results in " << r.out.string() << "\n";
+    return 0;
+}
+
+int print_output_fields() {
+    std::cout << "bearing_sim output fields (CSV columns, console columns, JSON keys; HDF5 name where it "
+                 "differs; <mode>: one per mode):\n";
+    for (const OutputField* f : output_fields()) {
+        std::cout << "  " << f->name;
+        if (*f->unit) std::cout << " [" << f->unit << "]";
+        if (f->h5)
+            std::cout << " (HDF5: " << f->h5 << (f->h5_unit ? std::string(" [") + f->h5_unit + "]" : "")
+                      << ")";
+        std::cout << "\n      " << f->doc << "\n";
+    }
     return 0;
 }
 
@@ -410,56 +316,56 @@ int run_bearing_sim(int argc, char** argv) {
                          std::string(common::program_version()) + " (" + common::git_commit() + ")");
     app.require_subcommand(1);
 
-    CommonOptions contact_opts;
+    CommonOptions contact_opts, static_opts, modes_opts, sweep_opts, run_opts, transient_opts;
     CLI::App* contact = app.add_subcommand(
-        "contact", "ball-raceway contacts of the rigid-ring bearing under axial load: Hertz quantities and, "
-                   "over the speed sweep, u_s, M, L, Delta_inf, dry/EHL stiffness and eq 11 damping");
-    add_common(contact, contact_opts);
-
-    CommonOptions static_opts, modes_opts, sweep_opts, run_opts;
+        "contact", "ball-raceway contacts of the bearing with rigid rings under its axial load: Hertz "
+                   "quantities and, over the speed sweep, sum velocity, Moes M and L, Delta_inf, dry and EHL "
+                   "stiffness, contact damping of eq 11 of Wijnant et al. (1999) and of the configured law "
+                   "(contact_static.csv, contact_speed.csv, contact_stiffness.csv)");
+    add_common_options(contact, contact_opts);
     CLI::App* stat =
         app.add_subcommand("static", "static equilibrium under the operating loads: contact angles, "
                                      "ball loads, approaches, axial stiffness (static.csv, static.h5)");
-    add_common(stat, static_opts);
+    add_common_options(stat, static_opts);
     CLI::App* modes =
-        app.add_subcommand("modes", "equilibrium plus undamped eigenfrequencies with mode labels at "
-                                    "operating.shaft_speed (modes.csv, modes.h5)");
-    add_common(modes, modes_opts);
+        app.add_subcommand("modes", "static equilibrium plus the undamped eigenfrequencies with mode labels "
+                                    "at operating.shaft_speed (modes.csv, modes.h5)");
+    add_common_options(modes, modes_opts);
     CLI::App* sweep =
         app.add_subcommand("sweep", "speed sweep: eigenfrequencies lubricated over dry, contact angles "
                                     "and loads with and without centrifugal force (sweep.csv, sweep.h5)");
-    add_common(sweep, sweep_opts);
-    CLI::App* run =
-        app.add_subcommand("run", "what the config's [analysis] section asks (static, modes, sweep)");
-    add_common(run, run_opts);
-
-    CommonOptions transient_opts;
+    add_common_options(sweep, sweep_opts);
+    CLI::App* run = app.add_subcommand(
+        "run", "what the config's [analysis] section asks: static, modes and/or sweep (static.*, modes.*, "
+               "sweep.*)");
+    add_common_options(run, run_opts);
     CLI::App* transient = app.add_subcommand(
         "transient",
-        "Newmark simulation under a random force, Welch mobilities and modal damping (real part eq 22, "
-        "half-power, complex eigenvalues) (transient.h5, modal_damping.csv, mobility.csv)");
-    add_common(transient, transient_opts);
-
+        "Newmark simulation under a random force, Welch mobilities and modal damping ratios "
+        "from the real part of the mobility (eq 22 of Wijnant et al. 1999), the half-power bandwidth and "
+        "the complex eigenvalues (transient.h5, modal_damping.csv, mobility.csv)");
+    add_common_options(transient, transient_opts);
     CLI::App* keys =
         app.add_subcommand("keys", "list every config key with type, unit, default, range and doc");
+    CLI::App* fields = app.add_subcommand(
+        "fields", "list every output field (CSV and console column, JSON key, HDF5 name) with unit and doc");
 
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
-    if (*contact) return run_contact(contact_opts);
+    if (*contact) return run_contact_command(contact_opts);
     if (*stat) return run_analysis(static_opts, Task::statics);
     if (*modes) return run_analysis(modes_opts, Task::modes);
     if (*sweep) return run_analysis(sweep_opts, Task::sweep);
     if (*run) return run_analysis(run_opts, Task::run);
-    if (*transient)
-        return run_transient_command(transient_opts.config, transient_opts.overrides, transient_opts.out,
-                                     transient_opts.json);
+    if (*transient) return run_transient_command(transient_opts);
     if (*keys) {
         std::cout << "bearing_sim config keys:\n" << bearing_schema().describe();
         return 0;
     }
+    if (*fields) return print_output_fields();
     return 1;
 }
 

@@ -1,11 +1,17 @@
 #pragma once
 /// Result files of bearing_sim: CSV tables (for spreadsheets and plots) and HDF5 files (for h5py), each
-/// written atomically and carrying the effective configuration, program version and git commit.
+/// written atomically and carrying the effective configuration, program version and git commit. Column,
+/// dataset and attribute names come from output_fields.hpp.
 
 #include "bearing_sim/analysis/bearing_analysis.hpp"
 
 #include <filesystem>
+#include <span>
 #include <string>
+
+namespace common::h5 {
+class File;
+}
 
 namespace bearing {
 
@@ -14,6 +20,13 @@ std::string overrides_text(const BearingConfig& cfg);
 
 /// Provenance line "bearing_sim <command> | version | commit | config [--set k=v ...]".
 std::string provenance(const BearingConfig& cfg, const std::string& command);
+
+/// Provenance attributes of an HDF5 result file's root: program, version, git_commit, config_file,
+/// config_overrides, effective_config, contact_model.
+void write_provenance_attributes(common::h5::File& f, const BearingConfig& cfg, const std::string& command);
+
+/// Refuses to write non-finite numbers into result files: throws common::Error naming `what`.
+void check_finite(std::span<const double> values, const std::string& what);
 
 /// How the contact laws obtained their values over all balls: the described union of the flags of the
 /// inner and of the outer contacts ("" where none is set; see common::describe_contact_flags).
