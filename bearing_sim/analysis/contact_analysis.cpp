@@ -16,7 +16,7 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
     const Materials& mat = cfg.materials;
     const double Fa = cfg.operating.axial_load;
     ContactAnalysis out;
-    out.dry = rigid_axial_equilibrium(geom, mat, Fa, 0.0, dry_approach);
+    out.dry = harris_axial_equilibrium(geom, mat, Fa, 0.0, dry_approach);
     const double alpha = out.dry.contact_angle;
     const double Q = out.dry.ball_load;
     for (bool inner : {true, false}) {
@@ -39,7 +39,7 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
             continue;
         }
         const double w = rpm_to_rad_s(rpm);
-        const RigidAxialEquilibrium e = rigid_axial_equilibrium(geom, mat, Fa, w, ehl);
+        const HarrisAxialEquilibrium e = harris_axial_equilibrium(geom, mat, Fa, w, ehl);
         for (bool inner : {true, false}) {
             const common::HertzGeometry g = contact_hertz_geometry(geom, mat, inner, alpha);
             const auto law = make_contact_law(lub_cfg, g);

@@ -43,7 +43,7 @@ struct ContactSpeedRow {
 };
 
 struct ContactAnalysis {
-    RigidAxialEquilibrium dry;          ///< dry rigid-ring equilibrium
+    HarrisAxialEquilibrium dry;         ///< dry rigid-ring equilibrium
     std::vector<ContactState> contacts; ///< inner, outer
     std::vector<ContactSpeedRow> rows;  ///< per positive sweep speed, inner then outer
     std::vector<double> skipped_speeds; ///< sweep speeds <= 0 (dry: no lubricated quantities)

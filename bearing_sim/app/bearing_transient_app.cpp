@@ -43,12 +43,12 @@ std::string column_key(int k, const std::string& label) {
     return c;
 }
 
-common::Table damping_table(const TransientResult& r) {
+common::Table damping_table(const BearingTransientResult& r) {
     common::Table t({"mode", "f_hz", "label", "participation", "f_peak_hz", "zeta_real_part", "f1_hz",
                      "f2_hz", "zeta_half_power", "fa_hz", "fb_hz", "bandwidth_lines", "resolved",
                      "coherence_peak", "zeta_eigen", "f_eigen_hz", "zeta_projection", "note"});
     for (std::size_t k = 0; k < r.modes.size(); ++k) {
-        const ModeDamping& d = r.modes[k];
+        const TransientModeDamping& d = r.modes[k];
         t.row()
             .add(static_cast<double>(k + 1))
             .add(d.mode.f_hz)
@@ -72,7 +72,7 @@ common::Table damping_table(const TransientResult& r) {
     return t;
 }
 
-void write_outputs(const fs::path& dir, const BearingConfig& cfg, const TransientResult& r, int n) {
+void write_outputs(const fs::path& dir, const BearingConfig& cfg, const BearingTransientResult& r, int n) {
     const std::string prov = provenance(cfg, "transient");
     const TransientSettings& ts = cfg.transient;
     common::write_text_atomic(dir / "modal_damping.csv",
@@ -130,7 +130,7 @@ void write_outputs(const fs::path& dir, const BearingConfig& cfg, const Transien
     std::vector<double> f_hz, shapes, part, zr, zh, ze, zp, fe, fp, f1, f2, fa, fb, bw, cp;
     std::string labels;
     for (std::size_t k = 0; k < r.modes.size(); ++k) {
-        const ModeDamping& d = r.modes[k];
+        const TransientModeDamping& d = r.modes[k];
         f_hz.push_back(d.mode.f_hz);
         shapes.insert(shapes.end(), d.mode.shape.data(), d.mode.shape.data() + d.mode.shape.size());
         part.push_back(d.participation);
@@ -303,7 +303,7 @@ int run_transient_command(const std::string& config, const std::vector<std::stri
                      frac * 100, el, frac > 0 ? el / frac * (1 - frac) : 0.0, tty && frac < 1.0 ? "" : "\n");
         std::fflush(stderr);
     };
-    const TransientResult r = run_transient(cfg, ring, progress);
+    const BearingTransientResult r = run_bearing_transient(cfg, ring, progress);
     const int n = static_cast<int>(r.force_vector.size());
     write_outputs(out, cfg, r, n);
 
@@ -337,7 +337,7 @@ int run_transient_command(const std::string& config, const std::vector<std::stri
         j["max_ball_excursion_m"] = r.max_ball_excursion;
         j["max_relative_approach_change"] = r.max_approach_change;
         j["modes"] = nlohmann::json::array();
-        for (const ModeDamping& d : r.modes)
+        for (const TransientModeDamping& d : r.modes)
             j["modes"].push_back({{"f_hz", d.mode.f_hz},
                                   {"label", d.mode.label},
                                   {"zeta_real_part", number(d.frf.zeta_real_part)},
@@ -366,7 +366,7 @@ int run_transient_command(const std::string& config, const std::vector<std::stri
         common::Table t({"mode", "f_hz", "label", "f_peak_hz", "zeta_real_part", "zeta_half_power",
                          "zeta_eigen", "zeta_proj", "bw_lines", "coh"});
         for (std::size_t k = 0; k < r.modes.size(); ++k) {
-            const ModeDamping& d = r.modes[k];
+            const TransientModeDamping& d = r.modes[k];
             if (!d.excited) continue;
             t.row()
                 .add(static_cast<double>(k + 1))

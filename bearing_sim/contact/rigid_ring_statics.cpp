@@ -38,8 +38,8 @@ Residual residual(const BearingGeometry& geom, const Materials& mat, double Fa, 
     return r;
 }
 
-RigidAxialEquilibrium solve(const BearingGeometry& geom, const Materials& mat, double Fa, double shaft_speed,
-                            const ApproachFunction& approach) {
+HarrisAxialEquilibrium solve(const BearingGeometry& geom, const Materials& mat, double Fa, double shaft_speed,
+                             const ApproachFunction& approach) {
     // g(alpha) decreases monotonically: the ball load falls and the geometric closure grows with alpha.
     double lo = 1e-4;
     double hi = 0.5 * std::numbers::pi - 1e-4;
@@ -69,7 +69,7 @@ RigidAxialEquilibrium solve(const BearingGeometry& geom, const Materials& mat, d
         }
         if (hi - lo < 1e-15 || std::fabs(r.value) < 1e-16 * geom.centre_distance()) break;
     }
-    RigidAxialEquilibrium e;
+    HarrisAxialEquilibrium e;
     e.contact_angle = alpha;
     e.free_angle = geom.free_contact_angle();
     e.ball_load = r.Q;
@@ -85,13 +85,13 @@ RigidAxialEquilibrium solve(const BearingGeometry& geom, const Materials& mat, d
 
 } // namespace
 
-RigidAxialEquilibrium rigid_axial_equilibrium(const BearingGeometry& geom, const Materials& mat, double Fa,
-                                              double shaft_speed, const ApproachFunction& approach) {
+HarrisAxialEquilibrium harris_axial_equilibrium(const BearingGeometry& geom, const Materials& mat, double Fa,
+                                                double shaft_speed, const ApproachFunction& approach) {
     common::require_positive("axial load", Fa, "N");
-    RigidAxialEquilibrium e = solve(geom, mat, Fa, shaft_speed, approach);
+    HarrisAxialEquilibrium e = solve(geom, mat, Fa, shaft_speed, approach);
     const double h = 1e-4 * Fa;
-    const RigidAxialEquilibrium ep = solve(geom, mat, Fa + h, shaft_speed, approach);
-    const RigidAxialEquilibrium em = solve(geom, mat, Fa - h, shaft_speed, approach);
+    const HarrisAxialEquilibrium ep = solve(geom, mat, Fa + h, shaft_speed, approach);
+    const HarrisAxialEquilibrium em = solve(geom, mat, Fa - h, shaft_speed, approach);
     e.axial_stiffness = 2.0 * h / (ep.axial_shift - em.axial_shift);
     return e;
 }

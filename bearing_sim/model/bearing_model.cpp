@@ -558,7 +558,7 @@ Eigen::VectorXd BearingModel::external_force() const {
 
 Eigen::VectorXd BearingModel::initial_guess(double load_fraction) const {
     const BearingGeometry& g = cfg_.geometry;
-    const RigidAxialEquilibrium e = rigid_axial_equilibrium(
+    const HarrisAxialEquilibrium e = harris_axial_equilibrium(
         g, cfg_.materials, load_fraction * cfg_.operating.axial_load, 0.0, dry_approach);
     const double A0 = g.centre_distance();
     const double A = A0 + e.approach_inner + e.approach_outer;

@@ -65,8 +65,10 @@ private:
     CmsRing cms_;
 };
 
-/// A rigid outer ring: q = (x, y, z, phi_x, phi_y), translations [m] and small rotations [rad] about the
-/// ring centre; u_r = x cos + y sin + z_p (phi_y cos - phi_x sin), u_z = z + r(z_p) (phi_x sin - phi_y cos).
+/// A rigid outer ring of the bearing model (ring.model = rigid; Harris' closed-form rigid-ring statics are
+/// harris_axial_equilibrium, contact/rigid_ring_statics.hpp): q = (x, y, z, phi_x, phi_y), translations [m]
+/// and small rotations [rad] about the ring centre; u_r = x cos + y sin + z_p (phi_y cos - phi_x sin),
+/// u_z = z + r(z_p) (phi_x sin - phi_y cos).
 class RigidOuterRing final : public OuterRing {
 public:
     /// Mass and diametral inertia of the annulus between the shoulder diameter and the OD [kg, kg m^2].

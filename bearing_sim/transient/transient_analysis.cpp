@@ -76,79 +76,50 @@ NewmarkOptions newmark_options(const TransientSettings& t) {
     return o;
 }
 
-TransientResult run_transient(const BearingConfig& cfg, const std::shared_ptr<const OuterRing>& ring,
-                              const std::function<void(double)>& progress) {
+namespace {
+
+/// Generalised force vector b of a unit excitation at the configured site (ball or ring) and direction.
+Eigen::VectorXd excitation_vector(const BearingModel& model, const TransientSettings& ts) {
+    return ts.site == ExcitationSite::ball
+               ? ball_force_vector(model, ts.ball - 1, ts.direction_deg * deg)
+               : ring_force_vector(model, ts.ring_angle_deg * deg, ts.direction_deg * deg);
+}
+
+/// Throws common::Error when transient.store would keep more than 4 GB of time series for N samples of n
+/// coordinates and m modes.
+void check_store_memory(const BearingConfig& cfg, int n, int m, std::size_t N) {
     const TransientSettings& ts = cfg.transient;
-    TransientResult R;
-    BearingModel model(cfg, ring);
-    model.set_time(0.0);
-    R.statics = run_static(model);
-    const Eigen::VectorXd xs = R.statics.x;
-    const int n = model.size();
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    const double per_sample = ts.store == TransientStore::all     ? n + 2.0 * m
+                              : ts.store == TransientStore::modal ? 2.0 * m
+                                                                  : 0.0;
+    const double bytes = 8.0 * per_sample * static_cast<double>(N);
+    if (bytes > 4e9)
+        throw common::Error(cfg.raw.where("transient.store") +
+                            ": transient.store = " + cfg.raw.string("transient.store") + " would keep " +
+                            common::format_value(std::round(bytes / 1e8) / 10) +
+                            " GB of time series in memory (limit 4 GB): use modal or none for long runs");
+}
 
-    // Modes and the force vector.
-    std::vector<BearingMode> modes = solve_modes(model, xs, cfg.analysis.max_frequency_hz);
-    if (modes.empty())
-        throw common::Error("transient: no mode below analysis.max_frequency = " +
-                            common::format_value(cfg.analysis.max_frequency_hz) + " Hz");
-    R.force_vector = ts.site == ExcitationSite::ball
-                         ? ball_force_vector(model, ts.ball - 1, ts.direction_deg * deg)
-                         : ring_force_vector(model, ts.ring_angle_deg * deg, ts.direction_deg * deg);
-    const Eigen::VectorXd p = align_degenerate_modes(modes, R.force_vector);
-    const int m = static_cast<int>(modes.size());
-    const double p_max = p.cwiseAbs().maxCoeff();
-
-    // Linearised damped system at the static state.
-    Eigen::MatrixXd K(n, n), C(n, n);
-    model.evaluate(xs, zero, {nullptr, &K, &C, nullptr});
-    const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
-    const std::vector<ComplexMode> complex = complex_modes(model.mass(), C, Ks);
-    R.mass = model.mass();
-    R.stiffness = Ks;
-    R.damping = C;
-    const std::vector<ModeMatch> match = match_complex_modes(model.mass(), modes, complex);
-
-    // Excitation.
-    R.sample_rate_hz = ts.sample_rate_hz;
-    R.samples = std::llround(ts.duration_s * ts.sample_rate_hz);
-    R.discarded = std::llround(ts.discard_s * ts.sample_rate_hz);
-    R.force = band_limited_random(
-        {ts.sample_rate_hz, R.samples, ts.band_min_hz, ts.band_max_hz, ts.amplitude_n, ts.seed});
-    const SampledSignal signal(R.force, ts.sample_rate_hz);
-
-    // Integration.
-    if (ts.contact_interpolation) model.enable_contact_interpolation(xs);
-    R.interpolated_contacts = model.interpolated_contacts();
-    R.max_force_error = model.interpolation_force_error();
-    BearingDynamics system(model, R.force_vector, &signal);
-    const NewmarkOptions nopt = newmark_options(ts);
-    R.dt = nopt.dt;
-    NewmarkIntegrator integrator(system, nopt);
-    integrator.initialize(0.0, xs, zero);
-
-    Eigen::MatrixXd PhiT_M(m, n);
-    for (int k = 0; k < m; ++k)
-        PhiT_M.row(k) = (model.mass() * modes[static_cast<std::size_t>(k)].shape).transpose();
+/// Welch settings of the [transient] section.
+WelchOptions welch_options(const TransientSettings& ts) {
     WelchOptions wopt;
     wopt.sample_rate_hz = ts.sample_rate_hz;
     wopt.segment = ts.segment;
     wopt.overlap = ts.overlap;
     wopt.window = ts.window == WelchWindow::hann ? SpectralWindow::hann : SpectralWindow::rectangular;
-    WelchEstimator welch(m + 1, wopt);
+    return wopt;
+}
 
+/// Integrates R.samples output samples from the static state xs (integrator initialised there) and records
+/// them into R: the stored time series, the drive-point velocity, the largest ball excursion and approach
+/// change, and the Welch channels (modal velocities eta_dot = PhiT_M v, then the drive point) after the
+/// discarded start; the wall time and the Newmark statistics.
+void integrate_and_record(const BearingModel& model, NewmarkIntegrator& integrator, const Eigen::VectorXd& xs,
+                          const Eigen::MatrixXd& PhiT_M, const TransientSettings& ts, WelchEstimator& welch,
+                          BearingTransientResult& R, const std::function<void(double)>& progress) {
+    const int n = model.size();
+    const auto m = static_cast<int>(PhiT_M.rows());
     const auto N = static_cast<std::size_t>(R.samples);
-    {
-        const double per_sample = ts.store == TransientStore::all     ? n + 2.0 * m
-                                  : ts.store == TransientStore::modal ? 2.0 * m
-                                                                      : 0.0;
-        const double bytes = 8.0 * per_sample * static_cast<double>(N);
-        if (bytes > 4e9)
-            throw common::Error(cfg.raw.where("transient.store") +
-                                ": transient.store = " + cfg.raw.string("transient.store") + " would keep " +
-                                common::format_value(std::round(bytes / 1e8) / 10) +
-                                " GB of time series in memory (limit 4 GB): use modal or none for long runs");
-    }
     if (ts.store == TransientStore::all) R.x.reserve(N * static_cast<std::size_t>(n));
     if (ts.store != TransientStore::none) {
         R.eta.reserve(N * static_cast<std::size_t>(m));
@@ -188,9 +159,16 @@ TransientResult run_transient(const BearingConfig& cfg, const std::shared_ptr<co
     }
     R.integration_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     R.newmark = integrator.stats();
+}
 
-    // Transfer functions and damping.
-    R.frf = welch.estimate();
+/// R.modes from the undamped modes, their participations p, the damping matrix C, the complex modes and
+/// their matches, and the mobilities of R.frf: per mode the projection and complex-eigenvalue damping and,
+/// for excited modes, the frequency-domain estimates.
+void damp_modes(const std::vector<BearingMode>& modes, const Eigen::VectorXd& p, const Eigen::MatrixXd& C,
+                const std::vector<ComplexMode>& complex, const std::vector<ModeMatch>& match,
+                const TransientSettings& ts, BearingTransientResult& R) {
+    const int m = static_cast<int>(modes.size());
+    const double p_max = p.cwiseAbs().maxCoeff();
     const Eigen::MatrixXcd H = R.frf.h1();
     const Eigen::MatrixXd coh = R.frf.coherence();
     FrfDampingOptions dopt;
@@ -198,7 +176,7 @@ TransientResult run_transient(const BearingConfig& cfg, const std::shared_ptr<co
     dopt.band_min_hz = ts.band_min_hz;
     dopt.band_max_hz = ts.band_max_hz;
     for (int k = 0; k < m; ++k) {
-        ModeDamping d;
+        TransientModeDamping d;
         d.mode = modes[static_cast<std::size_t>(k)];
         d.participation = p(k);
         d.excited = std::fabs(p(k)) > 1e-6 * p_max;
@@ -217,6 +195,68 @@ TransientResult run_transient(const BearingConfig& cfg, const std::shared_ptr<co
         }
         R.modes.push_back(std::move(d));
     }
+}
+
+} // namespace
+
+BearingTransientResult run_bearing_transient(const BearingConfig& cfg,
+                                             const std::shared_ptr<const OuterRing>& ring,
+                                             const std::function<void(double)>& progress) {
+    const TransientSettings& ts = cfg.transient;
+    BearingTransientResult R;
+    BearingModel model(cfg, ring);
+    model.set_time(0.0);
+    R.statics = run_static(model);
+    const Eigen::VectorXd xs = R.statics.x;
+    const int n = model.size();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+
+    // Modes and the force vector.
+    std::vector<BearingMode> modes = solve_modes(model, xs, cfg.analysis.max_frequency_hz);
+    if (modes.empty())
+        throw common::Error("transient: no mode below analysis.max_frequency = " +
+                            common::format_value(cfg.analysis.max_frequency_hz) + " Hz");
+    R.force_vector = excitation_vector(model, ts);
+    const Eigen::VectorXd p = align_degenerate_modes(modes, R.force_vector);
+    const int m = static_cast<int>(modes.size());
+
+    // Linearised damped system at the static state.
+    Eigen::MatrixXd K(n, n), C(n, n);
+    model.evaluate(xs, zero, {nullptr, &K, &C, nullptr});
+    const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
+    const std::vector<ComplexMode> complex = complex_modes(model.mass(), C, Ks);
+    R.mass = model.mass();
+    R.stiffness = Ks;
+    R.damping = C;
+    const std::vector<ModeMatch> match = match_complex_modes(model.mass(), modes, complex);
+
+    // Excitation.
+    R.sample_rate_hz = ts.sample_rate_hz;
+    R.samples = std::llround(ts.duration_s * ts.sample_rate_hz);
+    R.discarded = std::llround(ts.discard_s * ts.sample_rate_hz);
+    R.force = band_limited_random(
+        {ts.sample_rate_hz, R.samples, ts.band_min_hz, ts.band_max_hz, ts.amplitude_n, ts.seed});
+    const SampledSignal signal(R.force, ts.sample_rate_hz);
+
+    // Integration.
+    if (ts.contact_interpolation) model.enable_contact_interpolation(xs);
+    R.interpolated_contacts = model.interpolated_contacts();
+    R.max_force_error = model.interpolation_force_error();
+    BearingDynamics system(model, R.force_vector, &signal);
+    const NewmarkOptions nopt = newmark_options(ts);
+    R.dt = nopt.dt;
+    NewmarkIntegrator integrator(system, nopt);
+    integrator.initialize(0.0, xs, zero);
+    Eigen::MatrixXd PhiT_M(m, n);
+    for (int k = 0; k < m; ++k)
+        PhiT_M.row(k) = (model.mass() * modes[static_cast<std::size_t>(k)].shape).transpose();
+    WelchEstimator welch(m + 1, welch_options(ts));
+    check_store_memory(cfg, n, m, static_cast<std::size_t>(R.samples));
+    integrate_and_record(model, integrator, xs, PhiT_M, ts, welch, R, progress);
+
+    // Transfer functions and damping.
+    R.frf = welch.estimate();
+    damp_modes(modes, p, C, complex, match, ts, R);
     return R;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The transient analysis of the bearing (paper section 6.2; issue 7), without I/O:
+/// The transient analysis of the bearing (paper section 6.2), without I/O:
 ///   1. static equilibrium and undamped modes at operating.shaft_speed (t = 0);
 ///   2. a seeded band-limited random force on one ball or on the outer raceway ([transient]);
 ///   3. Newmark integration (average acceleration, modified Newton-Raphson) of the full nonlinear model from
@@ -68,7 +68,7 @@ double bearing_energy_change(const BearingModel& model, const Eigen::VectorXd& x
 NewmarkOptions newmark_options(const TransientSettings& t);
 
 /// Damping results of one mode.
-struct ModeDamping {
+struct TransientModeDamping {
     BearingMode mode;                            ///< undamped mode (shape rotated within degenerate pairs)
     double participation = 0.0;                  ///< phi^T b [1/sqrt(kg)]
     bool excited = false;                        ///< |participation| > 1e-6 of the largest
@@ -80,20 +80,20 @@ struct ModeDamping {
 };
 
 /// Everything the transient command reports.
-struct TransientResult {
+struct BearingTransientResult {
     StaticResult statics;
-    std::vector<ModeDamping> modes;     ///< modes below analysis.max_frequency, ascending
-    Eigen::VectorXd force_vector;       ///< b: generalised force of a unit excitation [-]
-    std::vector<double> force;          ///< sampled force u_i [N], t_i = i / f_s, i = 0 .. N-1
-    double sample_rate_hz = 0.0;        ///< f_s [Hz]
-    double dt = 0.0;                    ///< Newmark step [s]
-    long long samples = 0;              ///< N
-    long long discarded = 0;            ///< samples before the analysed part
-    std::vector<double> x;              ///< N x n generalised coordinates (row-major), store = all [m]
-    std::vector<double> eta;            ///< N x m modal coordinates eta_k (store != none) [sqrt(kg) m]
-    std::vector<double> eta_dot;        ///< N x m modal velocities [sqrt(kg) m/s]
-    std::vector<double> drive_velocity; ///< b^T v at the samples [m/s]
-    FrfEstimate frf;                    ///< channels: the m modes, then the drive point
+    std::vector<TransientModeDamping> modes; ///< modes below analysis.max_frequency, ascending
+    Eigen::VectorXd force_vector;            ///< b: generalised force of a unit excitation [-]
+    std::vector<double> force;               ///< sampled force u_i [N], t_i = i / f_s, i = 0 .. N-1
+    double sample_rate_hz = 0.0;             ///< f_s [Hz]
+    double dt = 0.0;                         ///< Newmark step [s]
+    long long samples = 0;                   ///< N
+    long long discarded = 0;                 ///< samples before the analysed part
+    std::vector<double> x;                   ///< N x n generalised coordinates (row-major), store = all [m]
+    std::vector<double> eta;                 ///< N x m modal coordinates eta_k (store != none) [sqrt(kg) m]
+    std::vector<double> eta_dot;             ///< N x m modal velocities [sqrt(kg) m/s]
+    std::vector<double> drive_velocity;      ///< b^T v at the samples [m/s]
+    FrfEstimate frf;                         ///< channels: the m modes, then the drive point
     Eigen::MatrixXd mass, stiffness,
         damping; ///< linearisation at the static state: M [kg], K (symmetrised) [N/m], C [N s/m]
     double max_ball_excursion = 0.0;  ///< largest |x_ball - x_static| over the run [m]
@@ -106,7 +106,8 @@ struct TransientResult {
 
 /// Runs the analysis of the config. progress(fraction done in [0, 1]) is called about every 1 % (may be
 /// empty). Throws common::Error when statics fail or the integration does not converge.
-TransientResult run_transient(const BearingConfig& cfg, const std::shared_ptr<const OuterRing>& ring,
-                              const std::function<void(double)>& progress = {});
+BearingTransientResult run_bearing_transient(const BearingConfig& cfg,
+                                             const std::shared_ptr<const OuterRing>& ring,
+                                             const std::function<void(double)>& progress = {});
 
 } // namespace bearing

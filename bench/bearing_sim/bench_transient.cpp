@@ -1,13 +1,12 @@
-// Transient benchmark and study (issue 7; not a test). Usage:
-//   bench_transient steps  [config] [--set k=v ...]   Newmark steps/s of the bearing model under the random
-//   force bench_transient run    [config] [--set k=v ...]   the whole transient analysis (statics, modes,
-//   integration,
-//                                                     FRFs, damping) as `bearing_sim transient` runs it, wall
-//                                                     time
-//   bench_transient energy [config] [--set k=v ...] [--amplitude m]   undamped bearing (use
-//                                                     --set contact.damping=none), dry contacts,
-//                                                     small-amplitude free vibration: relative energy drift
-//                                                     over 1e5 steps
+// Transient benchmark and study (not a test). Usage:
+//   bench_transient steps  [config] [--set k=v ...]
+//       Newmark steps/s of the bearing model under the random force
+//   bench_transient run    [config] [--set k=v ...]
+//       the whole transient analysis (statics, modes, integration, FRFs, damping) as `bearing_sim
+//       transient` runs it, wall time
+//   bench_transient energy [config] [--set k=v ...] [--amplitude m]
+//       undamped bearing (use --set contact.damping=none), dry contacts, small-amplitude free vibration:
+//       relative energy drift over 1e5 steps
 // config defaults to configs/6202.toml of the source tree. Prints one line of key = value per result.
 #include "bearing_sim/analysis/bearing_analysis.hpp"
 #include "bearing_sim/transient/transient_analysis.hpp"
@@ -100,7 +99,7 @@ int bench_steps(const BearingConfig& cfg) {
 int bench_run(const BearingConfig& cfg) {
     const double t0 = now_s(), c0 = cpu_s();
     const auto ring = build_outer_ring(cfg);
-    const TransientResult r = run_transient(cfg, ring);
+    const BearingTransientResult r = run_bearing_transient(cfg, ring);
     const double wall = now_s() - t0, cpu = cpu_s() - c0;
     std::cout << "bearing_time_s = " << cfg.transient.duration_s
               << "\nsample_rate_hz = " << cfg.transient.sample_rate_hz

@@ -1,5 +1,5 @@
-#include "bearing_sim/config/bearing_config.hpp"
 #include "bearing_sim/analysis/contact_analysis.hpp"
+#include "bearing_sim/config/bearing_config.hpp"
 #include "bearing_sim/contact/kinematics.hpp"
 #include "bearing_sim/contact/rigid_ring_statics.hpp"
 #include "common/physics/contact_law.hpp"
@@ -43,7 +43,7 @@ TEST(RigidRing, DryEquilibriumMatchesIndependentGeometricSolution) {
     const BearingConfig c = reference();
     const auto& g = c.geometry;
     const double Fa = 60.0;
-    const RigidAxialEquilibrium e = rigid_axial_equilibrium(g, c.materials, Fa, 0.0, dry_approach);
+    const HarrisAxialEquilibrium e = harris_axial_equilibrium(g, c.materials, Fa, 0.0, dry_approach);
     const double A0 = g.centre_distance();
     const double a0 = g.free_contact_angle();
     auto axial_force = [&](double s) {
@@ -85,7 +85,8 @@ TEST(RigidRing, LubricationLowersTheContactAngle) {
         EXPECT_LT(a.rows[i].alpha_ehl, prev_alpha) << a.rows[i].speed_rpm;
         prev_alpha = a.rows[i].alpha_ehl;
         EXPECT_GT(a.rows[i].load_ehl, a.dry.ball_load);
-        // Inner contact: kappa ~ 0.1 and L from 2.5 to 17 over 10-12000 rpm (NOTES.md 4).
+        // Inner contact: kappa ~ 0.1 and L from 2.5 to 17 over 10-12000 rpm
+        // (docs/physics_conventions.md, Reference bearing 6202).
         EXPECT_GT(a.rows[i].L, 2.0);
         EXPECT_LT(a.rows[i].L, 18.0);
         EXPECT_GT(a.rows[i].stiffness_ehl, 0.0);

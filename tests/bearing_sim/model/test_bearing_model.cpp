@@ -75,7 +75,8 @@ TEST(BearingModel, RigidRingDryStaticsEqualsHarris) {
     BearingModel model(c, rigid_ring(c));
     const StaticResult s = solve_static(model);
     ASSERT_TRUE(s.converged) << s.message;
-    const RigidAxialEquilibrium h = rigid_axial_equilibrium(c.geometry, c.materials, 60.0, 0.0, dry_approach);
+    const HarrisAxialEquilibrium h =
+        harris_axial_equilibrium(c.geometry, c.materials, 60.0, 0.0, dry_approach);
     for (const auto& b : s.balls) {
         EXPECT_NEAR(b.inner.angle, h.contact_angle, 1e-9);
         EXPECT_NEAR(b.outer.angle, h.contact_angle, 1e-9);

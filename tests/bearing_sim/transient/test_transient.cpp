@@ -1,4 +1,4 @@
-// The bearing transient (issue 7): the fast residual path of BearingModel, the tabulated contact laws,
+// The bearing transient: the fast residual path of BearingModel, the tabulated contact laws,
 // small-amplitude response frequencies against the eigen-analysis, the damping pipeline on the Table 2
 // setting, and the [transient] config checks.
 #include "bearing_sim/analysis/bearing_analysis.hpp"
@@ -184,11 +184,11 @@ TEST(BearingTransient, DampingPipelineOnTheTable2Setting) {
     const BearingConfig cfg =
         reference({"operating.axial_load=100", "contact.damping=fixed", "transient.duration=0.1",
                    "transient.segment=8192", "transient.store=none"});
-    const TransientResult r = run_transient(cfg, build_outer_ring(cfg));
+    const BearingTransientResult r = run_bearing_transient(cfg, build_outer_ring(cfg));
     ASSERT_FALSE(r.modes.empty());
     EXPECT_EQ(r.newmark.max_step_iterations, 1);
     int checked = 0;
-    for (const ModeDamping& d : r.modes) {
+    for (const TransientModeDamping& d : r.modes) {
         if (!d.excited) {
             EXPECT_FALSE(d.frf.resolved);
             continue;
