@@ -28,12 +28,20 @@ std::shared_ptr<const OuterRing> build_outer_ring(const BearingConfig& cfg) {
     return std::make_shared<CmsOuterRing>(CmsRing::build(section, mat, cfg.ring.mesh, cfg.ring.cms));
 }
 
-StaticResult run_static(BearingModel& model) {
-    StaticResult s = solve_static(model);
+namespace {
+
+/// s, or common::Error when it has not converged.
+StaticResult require_converged(const BearingModel& model, StaticResult s) {
     if (!s.converged)
         throw common::Error("static equilibrium not found at " + common::format_value(model.speed_rpm()) +
                             " rpm: " + s.message);
     return s;
+}
+
+} // namespace
+
+StaticResult run_static(BearingModel& model) {
+    return require_converged(model, solve_static(model));
 }
 
 std::vector<std::string> mode_keys(const std::vector<BearingMode>& modes) {
@@ -50,10 +58,7 @@ namespace {
 StaticResult run_static_from(BearingModel& model, const Eigen::VectorXd& start) {
     StaticResult s = solve_static(model, &start);
     if (!s.converged) s = solve_static(model);
-    if (!s.converged)
-        throw common::Error("static equilibrium not found at " + common::format_value(model.speed_rpm()) +
-                            " rpm: " + s.message);
-    return s;
+    return require_converged(model, std::move(s));
 }
 
 /// Shapes (columns) and frequencies of `modes`.
@@ -97,6 +102,62 @@ void means(const StaticResult& s, double& ai, double& ao, double& fi, double& fo
     fo /= n;
 }
 
+/// One static branch of the sweep (lubricated, lubricated without centrifugal force, dry) and its last two
+/// equilibria: from the third speed on, Newton starts from their linear extrapolation (a failed start falls
+/// back to the default start, run_static_from).
+struct SweepBranch {
+    Eigen::VectorXd x, prev;
+
+    /// Equilibrium of `model` at speeds[i] (the model set to that speed).
+    StaticResult solve(BearingModel& model, const std::vector<double>& speeds, std::size_t i) {
+        StaticResult s = run_static_from(model, predict(speeds, i));
+        prev = x;
+        x = s.x;
+        return s;
+    }
+    Eigen::VectorXd predict(const std::vector<double>& speeds, std::size_t i) const {
+        if (i < 2) return Eigen::VectorXd(x);
+        const double r = (speeds[i] - speeds[i - 1]) / (speeds[i - 1] - speeds[i - 2]);
+        return Eigen::VectorXd(x + r * (x - prev));
+    }
+};
+
+/// Lubricated modes of one speed at the equilibrium sl (up to 1.5 fmax, with the configured contact
+/// stiffness and modal damping), tracked from the shapes `track` (updated) into p for the reported modes
+/// `ring` of the reference.
+void track_lubricated(const BearingModel& lub, const BearingConfig& cfg, const StaticResult& sl, double fmax,
+                      const std::vector<int>& ring, Eigen::MatrixXd& track, SweepPoint& p) {
+    std::vector<BearingMode> ml = solve_modes(lub, sl.x, 1.5 * fmax, 1000, cfg.contact.dynamic_stiffness);
+    if (cfg.analysis.modal_damping != ModalDamping::none)
+        modal_damping(lub, sl.x, ml, cfg.analysis.modal_damping == ModalDamping::dynamic);
+    const TrackStep tl = track_modes(track, shapes_of(ml, lub.size()), frequencies_of(ml), lub.mass());
+    track = tl.shapes;
+    fill(tl, ml, ring, p.f_lubricated, p.mac_lubricated, p.label_lubricated);
+    for (int r : ring)
+        p.dynamic_flags.push_back(tl.index[r] >= 0 ? ml[tl.index[r]].dynamic_flags : 0u);
+    if (cfg.analysis.modal_damping != ModalDamping::none)
+        for (int r : ring) {
+            const bool found = tl.index[r] >= 0;
+            p.zeta_lubricated.push_back(found ? ml[tl.index[r]].zeta
+                                              : std::numeric_limits<double>::quiet_NaN());
+            p.damping_flags.push_back(found ? ml[tl.index[r]].damping_flags : 0u);
+        }
+}
+
+/// Dry modes of one speed at the equilibrium sd, tracked from `track` (updated) into p, and the MAC of each
+/// reported mode's lubricated (track_lub) and dry shapes.
+void track_dry(const BearingModel& dry, const StaticResult& sd, double fmax, const std::vector<int>& ring,
+               const Eigen::MatrixXd& track_lub, Eigen::MatrixXd& track, SweepPoint& p) {
+    const std::vector<BearingMode> md = solve_modes(dry, sd.x, 1.5 * fmax);
+    const TrackStep td = track_modes(track, shapes_of(md, dry.size()), frequencies_of(md), dry.mass());
+    track = td.shapes;
+    fill(td, md, ring, p.f_dry, p.mac_dry, p.label_dry);
+    for (int r : ring) {
+        const double c = track_lub.col(r).dot(dry.mass() * track.col(r));
+        p.mac_lub_dry.push_back(c * c);
+    }
+}
+
 } // namespace
 
 SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<const OuterRing>& ring,
@@ -120,19 +181,10 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
             ring_modes.push_back(static_cast<int>(i));
             out.keys.push_back(all_keys[i]);
         }
-    const Eigen::Index n = dry.size();
-    Eigen::MatrixXd track_lub = shapes_of(reference, n), track_dry = track_lub;
+    Eigen::MatrixXd track_lub = shapes_of(reference, dry.size()), track_dry_shapes = track_lub;
 
     const std::vector<double> speeds = cfg.sweep.speeds();
-    Eigen::VectorXd x_lub = s0.x, x_nocf = s0.x, x_dry = s0.x;
-    // previous equilibria of each branch: from the third speed on, Newton starts from the linear
-    // extrapolation of the last two (a failed start falls back to the default start, run_static_from)
-    Eigen::VectorXd p_lub = s0.x, p_nocf = s0.x, p_dry = s0.x;
-    const auto predict = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& prev, std::size_t i) {
-        if (i < 2) return Eigen::VectorXd(x);
-        const double r = (speeds[i] - speeds[i - 1]) / (speeds[i - 1] - speeds[i - 2]);
-        return Eigen::VectorXd(x + r * (x - prev));
-    };
+    SweepBranch b_lub{s0.x, s0.x}, b_nocf{s0.x, s0.x}, b_dry{s0.x, s0.x};
     for (std::size_t i = 0; i < speeds.size(); ++i) {
         const auto t0 = std::chrono::steady_clock::now();
         SweepPoint p;
@@ -141,46 +193,19 @@ SweepResult run_speed_sweep(const BearingConfig& cfg, const std::shared_ptr<cons
         dry.set_speed(speeds[i]);
 
         lub.set_centrifugal(false);
-        const StaticResult sn = run_static_from(lub, predict(x_nocf, p_nocf, i));
-        p_nocf = x_nocf;
-        x_nocf = sn.x;
+        const StaticResult sn = b_nocf.solve(lub, speeds, i);
         means(sn, p.alpha_inner_nocf, p.alpha_outer_nocf, p.force_inner_nocf, p.force_outer_nocf);
 
         lub.set_centrifugal(cfg.operating.centrifugal);
-        const StaticResult sl = run_static_from(lub, predict(x_lub, p_lub, i));
-        p_lub = x_lub;
-        x_lub = sl.x;
+        const StaticResult sl = b_lub.solve(lub, speeds, i);
         means(sl, p.alpha_inner, p.alpha_outer, p.force_inner, p.force_outer);
         p.axial_stiffness = sl.axial_stiffness;
-        std::vector<BearingMode> ml = solve_modes(lub, sl.x, 1.5 * fmax, 1000, cfg.contact.dynamic_stiffness);
-        if (cfg.analysis.modal_damping != ModalDamping::none)
-            modal_damping(lub, sl.x, ml, cfg.analysis.modal_damping == ModalDamping::dynamic);
-        const TrackStep tl = track_modes(track_lub, shapes_of(ml, n), frequencies_of(ml), lub.mass());
-        track_lub = tl.shapes;
-        fill(tl, ml, ring_modes, p.f_lubricated, p.mac_lubricated, p.label_lubricated);
-        for (int r : ring_modes)
-            p.dynamic_flags.push_back(tl.index[r] >= 0 ? ml[tl.index[r]].dynamic_flags : 0u);
-        if (cfg.analysis.modal_damping != ModalDamping::none)
-            for (int r : ring_modes) {
-                const bool found = tl.index[r] >= 0;
-                p.zeta_lubricated.push_back(found ? ml[tl.index[r]].zeta
-                                                  : std::numeric_limits<double>::quiet_NaN());
-                p.damping_flags.push_back(found ? ml[tl.index[r]].damping_flags : 0u);
-            }
+        track_lubricated(lub, cfg, sl, fmax, ring_modes, track_lub, p);
 
-        const StaticResult sd = run_static_from(dry, predict(x_dry, p_dry, i));
-        p_dry = x_dry;
-        x_dry = sd.x;
+        const StaticResult sd = b_dry.solve(dry, speeds, i);
         double ao, fo;
         means(sd, p.alpha_dry, ao, p.force_dry, fo);
-        const std::vector<BearingMode> md = solve_modes(dry, sd.x, 1.5 * fmax);
-        const TrackStep td = track_modes(track_dry, shapes_of(md, n), frequencies_of(md), dry.mass());
-        track_dry = td.shapes;
-        fill(td, md, ring_modes, p.f_dry, p.mac_dry, p.label_dry);
-        for (int r : ring_modes) {
-            const double c = track_lub.col(r).dot(dry.mass() * track_dry.col(r));
-            p.mac_lub_dry.push_back(c * c);
-        }
+        track_dry(dry, sd, fmax, ring_modes, track_lub, track_dry_shapes, p);
         p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         out.points.push_back(std::move(p));
         if (progress) progress(static_cast<int>(i + 1), static_cast<int>(speeds.size()));

@@ -29,7 +29,8 @@ struct BearingGeometry {
 
     /// Inner groove bottom diameter d_i = d_m - D - P_d/2 [m].
     double inner_groove_diameter() const { return pitch_diameter - ball_diameter - 0.5 * radial_clearance; }
-    /// Outer groove bottom diameter d_o = d_m + D + P_d/2 [m] (NOTES.md 4).
+    /// Outer groove bottom diameter d_o = d_m + D + P_d/2 [m] (docs/physics_conventions.md, Reference bearing
+    /// 6202).
     double outer_groove_diameter() const { return pitch_diameter + ball_diameter + 0.5 * radial_clearance; }
     /// Distance of the groove curvature centres at zero load, A0 = (f_i + f_o - 1) D [m].
     double centre_distance() const { return (inner_conformity + outer_conformity - 1.0) * ball_diameter; }
@@ -112,7 +113,7 @@ enum class WelchWindow { hann, rectangular };
 /// Time series written by `bearing_sim transient`.
 enum class TransientStore { all, modal, none };
 
-/// Transient analysis (paper section 6.2; issue 7): Newmark integration of the nonlinear bearing under a
+/// Transient analysis (paper section 6.2): Newmark integration of the nonlinear bearing under a
 /// seeded band-limited random force, Welch H1 transfer functions and modal damping.
 struct TransientSettings {
     double sample_rate_hz = 200000.0; ///< output sampling rate f_s [Hz]

@@ -194,14 +194,6 @@ void BearingModel::enable_contact_interpolation(const Eigen::VectorXd& x,
     build_interpolants();
 }
 
-void BearingModel::disable_contact_interpolation() {
-    interpolation_ = false;
-    interp_i_.clear();
-    interp_o_.clear();
-    hertz_i_.clear();
-    hertz_o_.clear();
-}
-
 int BearingModel::interpolated_contacts() const {
     int n = 0;
     if (!interpolation_) return 0;
@@ -403,6 +395,99 @@ void BearingModel::contact_approaches(const Eigen::VectorXd& x, Eigen::VectorXd&
     }
 }
 
+namespace {
+
+/// The contacts' frequency responses at the frequency an EvalRequest asks for (see EvalRequest).
+class FrequencyResponse {
+public:
+    explicit FrequencyResponse(const EvalRequest& req)
+        : req_(req), dynamic_(req.dynamic_frequency_hz > 0.0) {}
+
+    /// Frequency response d of a contact with response r at u_s (false: none requested or none known; with a
+    /// stiffness request flagged when the law has none here, the damping flags its own fallback).
+    bool at(const common::ContactLaw& law, const common::ContactResponse& r, double u_s,
+            common::DynamicResponse& d) const {
+        if (!dynamic_ || !(r.force > 0.0) || !(u_s > 0.0)) return false;
+        const double a = common::hertz_contact(law.geometry(), r.force).a;
+        const double w = 2.0 * std::numbers::pi * req_.dynamic_frequency_hz * 2.0 * a / u_s;
+        if (!law.dynamic_response(r.M, r.L, w, d)) {
+            if (req_.dynamic_flags && req_.stiffness)
+                *req_.dynamic_flags |= common::contact_flag_impedance_static;
+            return false;
+        }
+        return true;
+    }
+    /// Normal stiffness at the requested frequency (static when none requested or none known; k(w) flags).
+    double normal_stiffness(bool known, const common::DynamicResponse& d,
+                            const common::ContactResponse& r) const {
+        if (!known) return r.stiffness;
+        if (req_.dynamic_flags) *req_.dynamic_flags |= d.flags;
+        return r.stiffness * d.k_ratio;
+    }
+    /// Damping at the requested frequency with dynamic_damping (else, or where C(w) is unknown, c).
+    double damping(bool known, const common::DynamicResponse& d, const common::ContactLaw& law,
+                   const common::ContactResponse& r, double u_s, double c) const {
+        if (!dynamic_ || !req_.dynamic_damping || !(r.force > 0.0) || !(u_s > 0.0)) return c;
+        if (!known || !d.has_C) {
+            if (req_.dynamic_flags) *req_.dynamic_flags |= common::contact_flag_impedance_damping_constant;
+            return c;
+        }
+        if (req_.dynamic_flags) *req_.dynamic_flags |= d.C_flags;
+        return common::damping_dimensional(law.geometry(), r.force, u_s, d.C);
+    }
+
+private:
+    const EvalRequest& req_;
+    bool dynamic_;
+};
+
+/// One ball-raceway contact at the evaluated state.
+struct ContactLine {
+    double l = 0.0;              ///< distance of the ball centre from the groove centre [m]
+    Eigen::Vector2d n;           ///< unit normal, groove centre to ball centre
+    double delta = 0.0;          ///< approach l - (f - 1/2) D [m]
+    double delta_dot = 0.0;      ///< approach rate [m/s]
+    double u_s = 0.0;            ///< sum velocity [m/s]
+    common::ContactResponse r;   ///< the contact law's response
+    common::DynamicResponse dyn; ///< its frequency response (when `known`)
+    bool known = false;          ///< dyn holds the frequency response at the requested frequency
+    double c = 0.0;              ///< contact damper [N s/m]
+};
+
+/// The contact whose groove centre lies at -gap from the ball centre (gap = ball - groove centre [m]), with
+/// the zero-load length l0 [m], the relative velocity `rate` of the ball centre [m/s], the law at u_s and the
+/// damper `c0` unless the request replaces it by c(w).
+ContactLine evaluate_contact(const FrequencyResponse& fr, const EvalRequest& req,
+                             const common::ContactLaw& law, const Eigen::Vector2d& gap, double l0,
+                             const Eigen::Vector2d& rate, double u_s, bool fixed_damping,
+                             double fixed_value) {
+    ContactLine k;
+    k.l = gap.norm();
+    k.n = gap / k.l;
+    k.delta = k.l - l0;
+    k.delta_dot = k.n.dot(rate);
+    k.u_s = u_s;
+    k.r = law.evaluate(k.delta, k.delta_dot, u_s);
+    k.known = (req.stiffness || req.dynamic_damping) && fr.at(law, k.r, u_s, k.dyn);
+    k.c = fr.damping(k.known, k.dyn, law, k.r, u_s, fixed_damping ? fixed_value : k.r.damping);
+    return k;
+}
+
+/// Adds the tangent blocks of ball s's outer contact with the 2 x 2 matrix A_o (stiffness or damping, in
+/// the ball's plane) to A through G = [I (ball), -psi (ring)], ball DOFs at j: the ball block, the
+/// ball-ring couplings -A_o psi, and A_o psi into rows 2s of a_psi (the ring block is formed from them).
+void add_outer_contact(const Eigen::Matrix2d& Ao, const Eigen::Matrix<double, 2, Eigen::Dynamic>& psi, int j,
+                       int s, Eigen::MatrixXd& A, Eigen::MatrixXd& a_psi) {
+    const Eigen::Index nr = psi.cols();
+    const Eigen::Matrix<double, 2, Eigen::Dynamic> Apsi = Ao * psi;
+    A.block<2, 2>(j, j) += Ao;
+    A.block(j, 0, 2, nr) -= Apsi;
+    A.block(0, j, nr, 2) -= Apsi.transpose();
+    a_psi.middleRows<2>(2 * s) = Apsi;
+}
+
+} // namespace
+
 void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
                             const EvalRequest& req) const {
     const BearingGeometry& g = cfg_.geometry;
@@ -422,39 +507,7 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
     const auto qd = xdot.head(n_ring_);
     const bool fixed_damping = cfg_.contact.damping == ContactDamping::fixed;
     if (req.dynamic_flags) *req.dynamic_flags = 0;
-    // frequency response of a contact at the requested frequency (false: none requested or none known; with
-    // a stiffness request flagged when the law has none here, the damping flags its own fallback)
-    const bool dynamic = req.dynamic_frequency_hz > 0.0;
-    auto response_at = [&](const common::ContactLaw& law, const common::ContactResponse& r, double u_s,
-                           common::DynamicResponse& d) {
-        if (!dynamic || !(r.force > 0.0) || !(u_s > 0.0)) return false;
-        const double a = common::hertz_contact(law.geometry(), r.force).a;
-        const double w = 2.0 * std::numbers::pi * req.dynamic_frequency_hz * 2.0 * a / u_s;
-        if (!law.dynamic_response(r.M, r.L, w, d)) {
-            if (req.dynamic_flags && req.stiffness)
-                *req.dynamic_flags |= common::contact_flag_impedance_static;
-            return false;
-        }
-        return true;
-    };
-    // normal stiffness at the requested frequency (static when none requested or none known; k(w) flags)
-    auto normal_stiffness = [&](bool known, const common::DynamicResponse& d,
-                                const common::ContactResponse& r) {
-        if (!known) return r.stiffness;
-        if (req.dynamic_flags) *req.dynamic_flags |= d.flags;
-        return r.stiffness * d.k_ratio;
-    };
-    // damping at the requested frequency with dynamic_damping (else, or where C(w) is unknown, c)
-    auto damping_at = [&](bool known, const common::DynamicResponse& d, const common::ContactLaw& law,
-                          const common::ContactResponse& r, double u_s, double c) {
-        if (!dynamic || !req.dynamic_damping || !(r.force > 0.0) || !(u_s > 0.0)) return c;
-        if (!known || !d.has_C) {
-            if (req.dynamic_flags) *req.dynamic_flags |= common::contact_flag_impedance_damping_constant;
-            return c;
-        }
-        if (req.dynamic_flags) *req.dynamic_flags |= d.C_flags;
-        return common::damping_dimensional(law.geometry(), r.force, u_s, d.C);
-    };
+    const FrequencyResponse fr(req);
     // ring-ring blocks of the outer contacts, sum_s psi_s^T (K_s psi_s), formed as one product of the
     // stacked 2 x n_ring blocks after the loop (8 rank-2 updates cost several times as much)
     Eigen::MatrixXd psi_all, kpsi_all, cpsi_all;
@@ -468,40 +521,23 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
         const auto& psi = psi_[s];
         if (psi_all.size() != 0) psi_all.middleRows<2>(2 * s) = psi;
 
-        // Inner contact: fixed groove centre.
-        const Eigen::Vector2d gi = b - Eigen::Vector2d(r_ci_, 0.0);
-        const double li = gi.norm();
-        const Eigen::Vector2d ni = gi / li;
-        const double di = li - li0_;
-        const double di_dot = ni.dot(bd);
-        const double us_i = sum_velocity(g, omega, alpha_i_[s]);
-        const common::ContactResponse ri = law_i_[s]->evaluate(di, di_dot, us_i);
-        common::DynamicResponse dyn_i;
-        const bool known_i =
-            (req.stiffness || req.dynamic_damping) && response_at(*law_i_[s], ri, us_i, dyn_i);
-        const double ci = damping_at(known_i, dyn_i, *law_i_[s], ri, us_i,
-                                     fixed_damping ? cfg_.contact.fixed_damping : ri.damping);
-
-        // Outer contact: groove centre moves with the raceway displacement at the contact point.
+        // Inner contact: fixed groove centre. Outer contact: the groove centre moves with the raceway
+        // displacement u = psi q at the contact point.
+        const ContactLine ci =
+            evaluate_contact(fr, req, *law_i_[s], b - Eigen::Vector2d(r_ci_, 0.0), li0_, bd,
+                             sum_velocity(g, omega, alpha_i_[s]), fixed_damping, cfg_.contact.fixed_damping);
         const Eigen::Vector2d u = psi * q;
-        const Eigen::Vector2d go = b - Eigen::Vector2d(r_co_, 0.0) - u;
-        const double lo = go.norm();
-        const Eigen::Vector2d no = go / lo;
-        const double dd = lo - lo0_;
         const Eigen::Vector2d ud = psi * qd;
-        const double do_dot = no.dot(bd - ud);
-        const double us_o = sum_velocity(g, omega, alpha_o_[s]);
-        const common::ContactResponse ro = law_o_[s]->evaluate(dd, do_dot, us_o);
-        common::DynamicResponse dyn_o;
-        const bool known_o =
-            (req.stiffness || req.dynamic_damping) && response_at(*law_o_[s], ro, us_o, dyn_o);
-        const double co = damping_at(known_o, dyn_o, *law_o_[s], ro, us_o,
-                                     fixed_damping ? cfg_.contact.fixed_damping : ro.damping);
+        const ContactLine co =
+            evaluate_contact(fr, req, *law_o_[s], b - Eigen::Vector2d(r_co_, 0.0) - u, lo0_, bd - ud,
+                             sum_velocity(g, omega, alpha_o_[s]), fixed_damping, cfg_.contact.fixed_damping);
+        const Eigen::Vector2d& ni = ci.n;
+        const Eigen::Vector2d& no = co.n;
 
         if (req.internal_force) {
             auto& f = *req.internal_force;
-            const double Fi = ri.force + ci * di_dot;
-            const double Fo = ro.force + co * do_dot;
+            const double Fi = ci.r.force + ci.c * ci.delta_dot;
+            const double Fo = co.r.force + co.c * co.delta_dot;
             f.segment<2>(j) += Fi * ni + Fo * no;
             f.head(n_ring_).noalias() -= psi.transpose() * (Fo * no);
         }
@@ -509,36 +545,30 @@ void BearingModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdo
             auto& K = *req.stiffness;
             const Eigen::Matrix2d Pi = Eigen::Matrix2d::Identity() - ni * ni.transpose();
             Eigen::Matrix2d Ki =
-                normal_stiffness(known_i, dyn_i, ri) * ni * ni.transpose() + (ri.force / li) * Pi;
+                fr.normal_stiffness(ci.known, ci.dyn, ci.r) * ni * ni.transpose() + (ci.r.force / ci.l) * Pi;
             Ki.diagonal().array() += ball_regularisation;
             K.block<2, 2>(j, j) += Ki;
             const Eigen::Matrix2d Po = Eigen::Matrix2d::Identity() - no * no.transpose();
             const Eigen::Matrix2d Ko =
-                normal_stiffness(known_o, dyn_o, ro) * no * no.transpose() + (ro.force / lo) * Po;
-            // G = [I (ball), -psi (ring)]
-            const Eigen::Matrix<double, 2, Eigen::Dynamic> Kpsi = Ko * psi;
-            K.block<2, 2>(j, j) += Ko;
-            K.block(j, 0, 2, n_ring_) -= Kpsi;
-            K.block(0, j, n_ring_, 2) -= Kpsi.transpose();
-            kpsi_all.middleRows<2>(2 * s) = Kpsi;
+                fr.normal_stiffness(co.known, co.dyn, co.r) * no * no.transpose() + (co.r.force / co.l) * Po;
+            add_outer_contact(Ko, psi, j, s, K, kpsi_all);
         }
         if (req.damping) {
             auto& C = *req.damping;
-            C.block<2, 2>(j, j) += ci * ni * ni.transpose();
-            const Eigen::Matrix2d Co = co * no * no.transpose();
-            const Eigen::Matrix<double, 2, Eigen::Dynamic> Cpsi = Co * psi;
-            C.block<2, 2>(j, j) += Co;
-            C.block(j, 0, 2, n_ring_) -= Cpsi;
-            C.block(0, j, n_ring_, 2) -= Cpsi.transpose();
-            cpsi_all.middleRows<2>(2 * s) = Cpsi;
+            C.block<2, 2>(j, j) += ci.c * ni * ni.transpose();
+            add_outer_contact(co.c * no * no.transpose(), psi, j, s, C, cpsi_all);
         }
         if (req.balls) {
             BallEval& e = (*req.balls)[s];
             e.theta = theta_[s];
-            e.inner = {di,   di_dot, ri.force, ri.stiffness, ci, std::atan2(std::fabs(ni.y()), -ni.x()),
-                       us_i, ri.M,   ri.L,     ri.flags};
-            e.outer = {dd,   do_dot, ro.force, ro.stiffness, co, std::atan2(std::fabs(no.y()), no.x()),
-                       us_o, ro.M,   ro.L,     ro.flags};
+            e.inner = {ci.delta,       ci.delta_dot, ci.r.force,
+                       ci.r.stiffness, ci.c,         std::atan2(std::fabs(ni.y()), -ni.x()),
+                       ci.u_s,         ci.r.M,       ci.r.L,
+                       ci.r.flags};
+            e.outer = {co.delta,       co.delta_dot, co.r.force,
+                       co.r.stiffness, co.c,         std::atan2(std::fabs(no.y()), no.x()),
+                       co.u_s,         co.r.M,       co.r.L,
+                       co.r.flags};
         }
     }
     if (req.stiffness)

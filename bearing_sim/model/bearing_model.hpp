@@ -7,14 +7,15 @@
 /// 0), fixed; outer groove centre c_o = (d_o/2 - f_o D, 0) + (u_r, u_z), with the raceway displacement (u_r,
 /// u_z) = Psi(theta_s, z_s) q of the ring at the ball's contact point z_s; ball centre b = (d_m/2 + v, w).
 /// Approach delta = |b - c| - (f - 1/2) D, normal n = (b - c)/|b - c|. The contact forces act along n:
-/// generalised internal forces F d(delta)/dx (eqs 19-21, corrected in NOTES.md), tangent
-/// k J^T J + F G^T (I - n n^T)/l G. The contact point z_s and the contact laws' curvature (Rx depends on the
-/// contact angle) are frozen at a reference state that the statics solver updates until consistent.
-/// Sign: with the outer ring pushed to +z the outer normals point to -z; reported angles are |alpha|.
+/// generalised internal forces F d(delta)/dx (eqs 19-21 as corrected in docs/physics_conventions.md,
+/// Corrected equations), tangent k J^T J + F G^T (I - n n^T)/l G. The contact point z_s and the contact laws'
+/// curvature (Rx depends on the contact angle) are frozen at a reference state that the statics solver
+/// updates until consistent. Sign: with the outer ring pushed to +z the outer normals point to -z; reported
+/// angles are |alpha|.
 
 #include "bearing_sim/config/bearing_config.hpp"
-#include "bearing_sim/model/block_diagonal.hpp"
 #include "bearing_sim/contact/contact_interpolant.hpp"
+#include "bearing_sim/model/block_diagonal.hpp"
 #include "bearing_sim/ring/outer_ring.hpp"
 #include "common/physics/contact_law.hpp"
 
@@ -75,7 +76,6 @@ public:
     int ball_index(int s) const { return n_ring_ + 2 * s; }
     /// Full mass matrix: ring block and ball masses [kg].
     const Eigen::MatrixXd& mass() const { return mass_; }
-    double ball_mass() const { return ball_mass_; }
 
     /// Shaft speed [rpm] (kinematics of the contact laws and the centrifugal force).
     void set_speed(double rpm);
@@ -93,7 +93,7 @@ public:
     /// Evaluates the model at (x, xdot).
     void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, const EvalRequest& req) const;
 
-    /// Internal force f_int(x, xdot) only: the residual path of the time integration (issue 7). No tangent
+    /// Internal force f_int(x, xdot) only: the residual path of the time integration. No tangent
     /// assembly, no allocation once f has the right size, the ring stiffness applied block by block
     /// and, when enabled, the tabulated contact laws. Equals evaluate()'s internal force to rounding (and
     /// to the interpolants' tolerances) [N]. Uses the model's scratch buffers: not for concurrent calls on
@@ -108,7 +108,6 @@ public:
     /// set_reference() and set_speed(). evaluate() always uses the exact laws.
     void enable_contact_interpolation(const Eigen::VectorXd& x,
                                       const ContactInterpolantOptions& options = {});
-    void disable_contact_interpolation();
     /// Number of contacts currently tabulated (0 when disabled; dry contacts are not tabulated).
     int interpolated_contacts() const;
     /// Largest verified midpoint force error of the tables (relative) [-].
@@ -122,8 +121,6 @@ public:
     /// Start for the statics: the dry rigid-ring (Harris) equilibrium under load_fraction [-] times the
     /// axial load (the first step of a load continuation uses a fraction < 1).
     Eigen::VectorXd initial_guess(double load_fraction = 1.0) const;
-    /// Cage speed used for the ball angles [rad/s].
-    double cage_speed() const { return cage_speed_; }
 
 private:
     BearingConfig cfg_;

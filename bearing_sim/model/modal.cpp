@@ -72,6 +72,99 @@ double frequency_of(double lambda) {
     return lambda > 0 ? std::sqrt(lambda) / (2.0 * std::numbers::pi) : 0.0;
 }
 
+/// Fallback of a cluster step: the full eigen-decomposition with the stiffness at f_stiffness and, as the
+/// cluster's next span (ascending in frequency) and eigenvalues, its eigenvectors that project most onto
+/// span.
+void best_projecting_modes(const BearingModel& model, const Eigen::VectorXd& x, double f_stiffness,
+                           const Eigen::MatrixXd& span, unsigned& flags, Eigen::MatrixXd& next,
+                           Eigen::VectorXd& lambda) {
+    const Eigen::MatrixXd& M = model.mass();
+    const Eigen::Index m = span.cols();
+    const auto ed = eigen_at(model, x, f_stiffness, &flags);
+    const Eigen::MatrixXd proj = ed.eigenvectors().transpose() * (M * span); // n x m
+    const Eigen::VectorXd score = proj.rowwise().squaredNorm();
+    std::vector<Eigen::Index> pick(score.size());
+    for (Eigen::Index i = 0; i < score.size(); ++i)
+        pick[i] = i;
+    std::partial_sort(pick.begin(), pick.begin() + m, pick.end(),
+                      [&](Eigen::Index a, Eigen::Index b) { return score(a) > score(b); });
+    std::sort(pick.begin(), pick.begin() + m); // ascending frequency
+    next.resize(model.size(), m);
+    lambda.resize(m);
+    for (Eigen::Index k = 0; k < m; ++k) {
+        next.col(k) = ed.eigenvectors().col(pick[k]);
+        lambda(k) = ed.eigenvalues()(pick[k]);
+    }
+}
+
+/// One step of a cluster's dynamic-stiffness iteration with the stiffness at f_stiffness: the next span
+/// (M-orthonormal, ascending) and its eigenvalues [rad^2/s^2]; flags: the contacts' frequency-response flags.
+void cluster_step(const BearingModel& model, const Eigen::VectorXd& x, double f_stiffness,
+                  const Eigen::MatrixXd& span, unsigned& flags, Eigen::MatrixXd& next,
+                  Eigen::VectorXd& lambda) {
+    const Eigen::MatrixXd& M = model.mass();
+    // One step of shifted subspace inverse iteration with Rayleigh-Ritz on the cluster's span: the shift is
+    // the span's mean Rayleigh quotient with the new stiffness (error second order in the stiffness change),
+    // so each step costs one LU instead of a full eigen-decomposition.
+    const Eigen::MatrixXd K = stiffness_at(model, x, f_stiffness, &flags);
+    const double sigma = (span.transpose() * K * span).diagonal().mean();
+    const Eigen::MatrixXd Y = (K - sigma * M).partialPivLu().solve(M * span);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(Y.transpose() * K * Y,
+                                                                   Y.transpose() * M * Y);
+    bool ok = ritz.info() == Eigen::Success && Y.allFinite();
+    if (ok) {
+        next = Y * ritz.eigenvectors(); // M-orthonormal, ascending
+        lambda = ritz.eigenvalues();
+        // the step must stay in the cluster: each new vector mostly in the previous span
+        const Eigen::VectorXd kept = (next.transpose() * M * span).rowwise().squaredNorm();
+        ok = kept.minCoeff() > 0.5;
+    }
+    if (!ok) best_projecting_modes(model, x, f_stiffness, span, flags, next, lambda);
+}
+
+/// Solves the cluster modes[first, last) with the contacts' dynamic stiffness at the cluster's mean
+/// frequency until every frequency settles (1e-8 relative; throws common::Error after 30 iterations).
+void solve_cluster(const BearingModel& model, const Eigen::VectorXd& x, std::vector<BearingMode>& modes,
+                   std::size_t first, std::size_t last) {
+    const auto m = static_cast<Eigen::Index>(last - first);
+    Eigen::MatrixXd span(model.size(), m);
+    std::vector<double> f(m), f_static(m);
+    for (Eigen::Index k = 0; k < m; ++k) {
+        span.col(k) = modes[first + k].shape;
+        f[k] = f_static[k] = modes[first + k].f_hz;
+    }
+    unsigned flags = 0;
+    double f_stiffness = 0.0;
+    int it = 0;
+    for (bool settled = false; !settled; ++it) {
+        if (it == 30)
+            throw common::Error("dynamic contact stiffness: the mode(s) at " +
+                                common::format_value(f_static[0]) +
+                                " Hz (static) did not settle on their frequency in 30 iterations");
+        f_stiffness = 0.0;
+        for (double v : f)
+            f_stiffness += v / static_cast<double>(m);
+        Eigen::MatrixXd next;
+        Eigen::VectorXd lambda;
+        cluster_step(model, x, f_stiffness, span, flags, next, lambda);
+        settled = true;
+        for (Eigen::Index k = 0; k < m; ++k) {
+            const double fn = frequency_of(lambda(k));
+            settled = settled && std::fabs(fn - f[k]) <= 1e-8 * f[k];
+            f[k] = fn;
+        }
+        span = next;
+    }
+    for (Eigen::Index k = 0; k < m; ++k) {
+        BearingMode d = label_mode(model, span.col(k), f[k]);
+        d.dynamic_iterations = it;
+        d.static_f_hz = f_static[k];
+        d.stiffness_f_hz = f_stiffness;
+        d.dynamic_flags = flags;
+        modes[first + k] = std::move(d);
+    }
+}
+
 } // namespace
 
 std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::VectorXd& x, double f_max_hz,
@@ -85,7 +178,6 @@ std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::Vec
         modes.push_back(label_mode(model, es.eigenvectors().col(i), f));
     }
     if (!dynamic_stiffness) return modes;
-    const Eigen::MatrixXd& M = model.mass();
     // Clusters: runs of modes whose neighbouring frequencies differ by less than dynamic_cluster_gap (exact
     // degenerate pairs, the nearly equal ball modes). A small stiffness change mixes the modes of a cluster
     // arbitrarily, so a cluster is solved as one: the stiffness at the cluster's mean frequency, and as its
@@ -97,75 +189,7 @@ std::vector<BearingMode> solve_modes(const BearingModel& model, const Eigen::Vec
         std::size_t last = first + 1;
         while (last < modes.size() && modes[last].f_hz < modes[last - 1].f_hz * (1.0 + dynamic_cluster_gap))
             ++last;
-        const auto m = static_cast<Eigen::Index>(last - first);
-        Eigen::MatrixXd span(model.size(), m);
-        std::vector<double> f(m), f_static(m);
-        for (Eigen::Index k = 0; k < m; ++k) {
-            span.col(k) = modes[first + k].shape;
-            f[k] = f_static[k] = modes[first + k].f_hz;
-        }
-        unsigned flags = 0;
-        double f_stiffness = 0.0;
-        int it = 0;
-        for (bool settled = false; !settled; ++it) {
-            if (it == 30)
-                throw common::Error("dynamic contact stiffness: the mode(s) at " +
-                                    common::format_value(f_static[0]) +
-                                    " Hz (static) did not settle on their frequency in 30 iterations");
-            f_stiffness = 0.0;
-            for (double v : f)
-                f_stiffness += v / static_cast<double>(m);
-            // One step of shifted subspace inverse iteration with Rayleigh-Ritz on the cluster's span: the
-            // shift is the span's mean Rayleigh quotient with the new stiffness (error second order in the
-            // stiffness change), so each step costs one LU instead of a full eigen-decomposition.
-            const Eigen::MatrixXd K = stiffness_at(model, x, f_stiffness, &flags);
-            const double sigma = (span.transpose() * K * span).diagonal().mean();
-            const Eigen::MatrixXd Y = (K - sigma * M).partialPivLu().solve(M * span);
-            Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(Y.transpose() * K * Y,
-                                                                           Y.transpose() * M * Y);
-            bool ok = ritz.info() == Eigen::Success && Y.allFinite();
-            Eigen::MatrixXd next;
-            Eigen::VectorXd lambda;
-            if (ok) {
-                next = Y * ritz.eigenvectors(); // M-orthonormal, ascending
-                lambda = ritz.eigenvalues();
-                // the step must stay in the cluster: each new vector mostly in the previous span
-                const Eigen::VectorXd kept = (next.transpose() * M * span).rowwise().squaredNorm();
-                ok = kept.minCoeff() > 0.5;
-            }
-            if (!ok) { // fall back to the full eigen-decomposition and the best-projecting eigenvectors
-                const auto ed = eigen_at(model, x, f_stiffness, &flags);
-                const Eigen::MatrixXd proj = ed.eigenvectors().transpose() * (M * span); // n x m
-                const Eigen::VectorXd score = proj.rowwise().squaredNorm();
-                std::vector<Eigen::Index> pick(score.size());
-                for (Eigen::Index i = 0; i < score.size(); ++i)
-                    pick[i] = i;
-                std::partial_sort(pick.begin(), pick.begin() + m, pick.end(),
-                                  [&](Eigen::Index a, Eigen::Index b) { return score(a) > score(b); });
-                std::sort(pick.begin(), pick.begin() + m); // ascending frequency
-                next.resize(model.size(), m);
-                lambda.resize(m);
-                for (Eigen::Index k = 0; k < m; ++k) {
-                    next.col(k) = ed.eigenvectors().col(pick[k]);
-                    lambda(k) = ed.eigenvalues()(pick[k]);
-                }
-            }
-            settled = true;
-            for (Eigen::Index k = 0; k < m; ++k) {
-                const double fn = frequency_of(lambda(k));
-                settled = settled && std::fabs(fn - f[k]) <= 1e-8 * f[k];
-                f[k] = fn;
-            }
-            span = next;
-        }
-        for (Eigen::Index k = 0; k < m; ++k) {
-            BearingMode d = label_mode(model, span.col(k), f[k]);
-            d.dynamic_iterations = it;
-            d.static_f_hz = f_static[k];
-            d.stiffness_f_hz = f_stiffness;
-            d.dynamic_flags = flags;
-            modes[first + k] = std::move(d);
-        }
+        solve_cluster(model, x, modes, first, last);
         first = last;
     }
     std::stable_sort(modes.begin(), modes.end(),

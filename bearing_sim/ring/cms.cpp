@@ -58,6 +58,122 @@ CmsRing CmsRing::build(const RingSection& section, const RingMaterial& material,
     return CmsRing(fe, section, options);
 }
 
+namespace {
+
+/// Throws common::Error unless every raceway node of the mesh lies on the raceway of the section
+/// (|z| <= z0, r = raceway_radius(z)).
+void check_raceway_nodes(const RingMesh& mesh, const RingSection& section, double z0) {
+    for (int node : mesh.raceway_nodes) {
+        const Eigen::Vector2d& p = mesh.nodes[node];
+        if (std::abs(p.y()) > z0 * (1.0 + 1e-12) ||
+            std::abs(p.x() - section.raceway_radius(p.y())) > 1e-9 * z0)
+            throw common::Error("CMS: raceway node at (r, z) = (" + common::format_value(p.x()) + ", " +
+                                common::format_value(p.y()) + ") m is not on the raceway of the section");
+    }
+}
+
+/// The raceway interface: u_r and u_z of every raceway node are interface DOFs.
+struct RacewayInterface {
+    std::vector<int> row; ///< per FE DOF: its row of G, -1 for a non-interface DOF
+    /// Interface functions at the interface DOFs: G(row, m) = T_m(zeta) on u_r rows and
+    /// G(row, N_c + 1 + m) = T_m(rho) on u_z rows, m = 0..N_c (eqs 17-18).
+    Eigen::MatrixXd G;
+};
+
+/// The raceway interface of `mesh` (dof_count FE DOFs) for Chebyshev orders 0..nc, zeta = z inv_z0 and
+/// rho = (r - r_mid)/r_half.
+RacewayInterface raceway_interface(const RingMesh& mesh, int dof_count, int nc, double inv_z0, double r_mid,
+                                   double r_half) {
+    const int nc1 = nc + 1;
+    RacewayInterface iface;
+    iface.row.assign(dof_count, -1);
+    iface.G = Eigen::MatrixXd::Zero(2 * static_cast<int>(mesh.raceway_nodes.size()), 2 * nc1);
+    int row = 0;
+    std::vector<double> t(nc1);
+    for (int node : mesh.raceway_nodes) {
+        const Eigen::Vector2d& p = mesh.nodes[node];
+        iface.row[RingFe::dof(node, Component::r)] = row;
+        chebyshev(std::clamp(p.y() * inv_z0, -1.0, 1.0), nc, t.data());
+        for (int m = 0; m < nc1; ++m)
+            iface.G(row, m) = t[m];
+        ++row;
+        iface.row[RingFe::dof(node, Component::z)] = row;
+        chebyshev(std::clamp((p.x() - r_mid) / r_half, -1.0, 1.0), nc, t.data());
+        for (int m = 0; m < nc1; ++m)
+            iface.G(row, nc1 + m) = t[m];
+        ++row;
+    }
+    return iface;
+}
+
+/// The interior DOFs of one harmonic and the partitions of its matrices that the reduction needs.
+struct InteriorPartition {
+    std::vector<int> index;                    ///< per FE DOF: its interior index, -1 when not interior
+    std::vector<int> dofs;                     ///< the interior FE DOFs
+    Eigen::SparseMatrix<double> Kii, Mii, Kib; ///< interior stiffness and mass, interior-interface stiffness
+};
+
+/// Interior DOFs of harmonic n: all but the interface (interface_row >= 0, n_interface rows); for n = 0 the
+/// decoupled torsion U_theta is left out.
+InteriorPartition partition_interior(const HarmonicMatrices& fm, const std::vector<int>& interface_row,
+                                     int n_interface, int n) {
+    const int N = static_cast<int>(interface_row.size());
+    InteriorPartition part;
+    part.index.assign(N, -1);
+    for (int i = 0; i < N; ++i) {
+        if (interface_row[i] >= 0) continue;
+        if (n == 0 && i % 3 == static_cast<int>(Component::theta)) continue;
+        part.index[i] = static_cast<int>(part.dofs.size());
+        part.dofs.push_back(i);
+    }
+    const std::vector<int>& interior_index = part.index;
+    const int ni = static_cast<int>(part.dofs.size());
+    std::vector<Eigen::Triplet<double>> tkii, tmii, tkib;
+    for (int col = 0; col < N; ++col)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(fm.stiffness, col); it; ++it) {
+            const int ri = interior_index[it.row()];
+            if (ri < 0) continue;
+            if (interior_index[col] >= 0)
+                tkii.emplace_back(ri, interior_index[col], it.value());
+            else if (interface_row[col] >= 0)
+                tkib.emplace_back(ri, interface_row[col], it.value());
+        }
+    for (int col = 0; col < N; ++col)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(fm.mass, col); it; ++it) {
+            const int ri = interior_index[it.row()];
+            if (ri >= 0 && interior_index[col] >= 0) tmii.emplace_back(ri, interior_index[col], it.value());
+        }
+    part.Kii.resize(ni, ni);
+    part.Mii.resize(ni, ni);
+    part.Kib.resize(ni, n_interface);
+    part.Kii.setFromTriplets(tkii.begin(), tkii.end());
+    part.Mii.setFromTriplets(tmii.begin(), tmii.end());
+    part.Kib.setFromTriplets(tkib.begin(), tkib.end());
+    return part;
+}
+
+/// Fixed-interface normal modes of the interior (u_r = u_z = 0 on the raceway) into `fixed`: the lowest
+/// `keep` and every mode below f_cut_hz (> 0); returns how many are kept.
+int fixed_interface_modes(const InteriorPartition& part, int keep, double f_cut_hz, ModeSet& fixed) {
+    const int ni = static_cast<int>(part.dofs.size());
+    if (keep > 0 || f_cut_hz > 0.0) {
+        int k_try = std::min(ni, std::max(keep, f_cut_hz > 0.0 ? keep + 4 : keep));
+        for (;;) {
+            fixed = lowest_modes(part.Kii, part.Mii, k_try, Eigen::MatrixXd(ni, 0));
+            const Eigen::VectorXd f = fixed.frequencies_hz();
+            const int below = static_cast<int>((f.array() < f_cut_hz).count());
+            if (below < k_try || k_try == ni) {
+                keep = std::max(keep, below);
+                break;
+            }
+            k_try = std::min(ni, 2 * k_try);
+        }
+    }
+    return keep;
+}
+
+} // namespace
+
 CmsRing::CmsRing(const RingFe& fe, const RingSection& section, const CmsOptions& options)
     : options_(options), section_(section), node_count_(fe.node_count()) {
     options_.validate();
@@ -68,132 +184,74 @@ CmsRing::CmsRing(const RingFe& fe, const RingSection& section, const CmsOptions&
     inv_z0_ = 1.0 / z0_;
     r_mid_ = 0.5 * (section_.shoulder_radius() + section_.groove_bottom_radius());
     r_half_ = 0.5 * section_.groove_depth();
-    for (int node : mesh.raceway_nodes) {
-        const Eigen::Vector2d& p = mesh.nodes[node];
-        if (std::abs(p.y()) > z0_ * (1.0 + 1e-12) ||
-            std::abs(p.x() - section_.raceway_radius(p.y())) > 1e-9 * z0_)
-            throw common::Error("CMS: raceway node at (r, z) = (" + common::format_value(p.x()) + ", " +
-                                common::format_value(p.y()) + ") m is not on the raceway of the section");
-    }
-
-    const int N = fe.dof_count();
-    const int nc1 = options_.n_chebyshev + 1;
-    const int n_constraint = 2 * nc1;
-    // Interface DOF: u_r, u_z of every raceway node. Row of G per interface DOF.
-    std::vector<int> interface_row(N, -1);
-    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(2 * static_cast<int>(mesh.raceway_nodes.size()), n_constraint);
-    {
-        int row = 0;
-        std::vector<double> t(nc1);
-        for (int node : mesh.raceway_nodes) {
-            const Eigen::Vector2d& p = mesh.nodes[node];
-            interface_row[RingFe::dof(node, Component::r)] = row;
-            chebyshev(std::clamp(p.y() * inv_z0_, -1.0, 1.0), options_.n_chebyshev, t.data());
-            for (int m = 0; m < nc1; ++m)
-                G(row, m) = t[m];
-            ++row;
-            interface_row[RingFe::dof(node, Component::z)] = row;
-            chebyshev(std::clamp((p.x() - r_mid_) / r_half_, -1.0, 1.0), options_.n_chebyshev, t.data());
-            for (int m = 0; m < nc1; ++m)
-                G(row, nc1 + m) = t[m];
-            ++row;
-        }
-    }
-
+    check_raceway_nodes(mesh, section_, z0_);
+    const RacewayInterface iface =
+        raceway_interface(mesh, fe.dof_count(), options_.n_chebyshev, inv_z0_, r_mid_, r_half_);
     harmonics_.resize(options_.n_fourier + 1);
-    for (int n = 0; n <= options_.n_fourier; ++n) {
-        Harmonic& h = harmonics_[n];
-        const HarmonicMatrices fm = fe.matrices(n);
-        // Interior DOF: all but the interface; for n = 0 the decoupled torsion U_theta is left out.
-        std::vector<int> interior_index(N, -1);
-        std::vector<int> interior;
-        for (int i = 0; i < N; ++i) {
-            if (interface_row[i] >= 0) continue;
-            if (n == 0 && i % 3 == static_cast<int>(Component::theta)) continue;
-            interior_index[i] = static_cast<int>(interior.size());
-            interior.push_back(i);
-        }
-        const int ni = static_cast<int>(interior.size());
-        std::vector<Eigen::Triplet<double>> tkii, tmii, tkib;
-        for (int col = 0; col < N; ++col)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(fm.stiffness, col); it; ++it) {
-                const int ri = interior_index[it.row()];
-                if (ri < 0) continue;
-                if (interior_index[col] >= 0)
-                    tkii.emplace_back(ri, interior_index[col], it.value());
-                else if (interface_row[col] >= 0)
-                    tkib.emplace_back(ri, interface_row[col], it.value());
-            }
-        for (int col = 0; col < N; ++col)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(fm.mass, col); it; ++it) {
-                const int ri = interior_index[it.row()];
-                if (ri >= 0 && interior_index[col] >= 0)
-                    tmii.emplace_back(ri, interior_index[col], it.value());
-            }
-        Eigen::SparseMatrix<double> Kii(ni, ni), Mii(ni, ni), Kib(ni, G.rows());
-        Kii.setFromTriplets(tkii.begin(), tkii.end());
-        Mii.setFromTriplets(tmii.begin(), tmii.end());
-        Kib.setFromTriplets(tkib.begin(), tkib.end());
+    for (int n = 0; n <= options_.n_fourier; ++n)
+        harmonics_[n] = reduce_harmonic(fe, iface.row, iface.G, n);
+    assemble_blocks();
+}
 
-        // Constraint modes: interface = G, interior = -Kii^-1 Kib G.
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kii);
-        if (ldlt.info() != Eigen::Success)
-            throw common::Error("CMS: fixed-interface stiffness of harmonic " + std::to_string(n) +
-                                " is singular");
-        const Eigen::MatrixXd Xi = -ldlt.solve(Eigen::MatrixXd(Kib * G));
+CmsRing::Harmonic CmsRing::reduce_harmonic(const RingFe& fe, const std::vector<int>& interface_row,
+                                           const Eigen::MatrixXd& G, int n) const {
+    Harmonic h;
+    const int N = fe.dof_count();
+    const int n_constraint = static_cast<int>(G.cols());
+    const HarmonicMatrices fm = fe.matrices(n);
+    const InteriorPartition part = partition_interior(fm, interface_row, static_cast<int>(G.rows()), n);
+    const int ni = static_cast<int>(part.dofs.size());
 
-        // Fixed-interface normal modes.
-        ModeSet fixed;
-        int keep = options_.modes_per_harmonic;
-        if (keep > 0 || options_.f_cut_hz > 0.0) {
-            int k_try = std::min(ni, std::max(keep, options_.f_cut_hz > 0.0 ? keep + 4 : keep));
-            for (;;) {
-                fixed = lowest_modes(Kii, Mii, k_try, Eigen::MatrixXd(ni, 0));
-                const Eigen::VectorXd f = fixed.frequencies_hz();
-                const int below = static_cast<int>((f.array() < options_.f_cut_hz).count());
-                if (below < k_try || k_try == ni) {
-                    keep = std::max(keep, below);
-                    break;
-                }
-                k_try = std::min(ni, 2 * k_try);
-            }
-        }
-        h.n_modes = keep;
-        h.fixed_hz = keep > 0 ? Eigen::VectorXd(fixed.frequencies_hz().head(keep)) : Eigen::VectorXd(0);
-        h.rotation = n == 0 && options_.axial_rotation;
+    // Constraint modes: interface = G, interior = -Kii^-1 Kib G.
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(part.Kii);
+    if (ldlt.info() != Eigen::Success)
+        throw common::Error("CMS: fixed-interface stiffness of harmonic " + std::to_string(n) +
+                            " is singular");
+    const Eigen::MatrixXd Xi = -ldlt.solve(Eigen::MatrixXd(part.Kib * G));
 
-        const int b = n_constraint + keep + (h.rotation ? 1 : 0);
-        h.psi = Eigen::MatrixXd::Zero(N, b);
-        for (int i = 0; i < N; ++i) {
-            if (interface_row[i] >= 0)
-                h.psi.row(i).head(n_constraint) = G.row(interface_row[i]);
-            else if (interior_index[i] >= 0)
-                h.psi.row(i).head(n_constraint) = Xi.row(interior_index[i]);
-        }
-        for (int k = 0; k < keep; ++k) {
-            for (int j = 0; j < ni; ++j)
-                h.psi(interior[j], n_constraint + k) = fixed.shapes(j, k);
-            normalise_mode(h.psi.col(n_constraint + k));
-        }
-        if (h.rotation) {
-            const double rb = section_.groove_bottom_radius();
-            for (int node = 0; node < fe.node_count(); ++node)
-                h.psi(RingFe::dof(node, Component::theta), b - 1) = mesh.nodes[node].x() / rb;
-        }
-        const Eigen::MatrixXd Kpsi = fm.stiffness * h.psi;
-        h.k = h.psi.transpose() * Kpsi;
-        h.k = 0.5 * (h.k + h.k.transpose()).eval();
-        for (int c = 0; c < 3; ++c) {
-            Eigen::MatrixXd pc = Eigen::MatrixXd::Zero(N, b);
-            for (int i = c; i < N; i += 3)
-                pc.row(i) = h.psi.row(i);
-            h.m_c[c] = pc.transpose() * (fm.mass * pc);
-            h.m_c[c] = 0.5 * (h.m_c[c] + h.m_c[c].transpose()).eval();
-        }
-        h.m = h.m_c[0] + h.m_c[1] + h.m_c[2]; // the consistent mass couples only equal components
+    // Fixed-interface normal modes.
+    ModeSet fixed;
+    const int keep = fixed_interface_modes(part, options_.modes_per_harmonic, options_.f_cut_hz, fixed);
+    h.n_modes = keep;
+    h.fixed_hz = keep > 0 ? Eigen::VectorXd(fixed.frequencies_hz().head(keep)) : Eigen::VectorXd(0);
+    h.rotation = n == 0 && options_.axial_rotation;
+
+    // Basis: constraint modes, fixed-interface modes, the optional rigid rotation.
+    const int b = n_constraint + keep + (h.rotation ? 1 : 0);
+    h.psi = Eigen::MatrixXd::Zero(N, b);
+    for (int i = 0; i < N; ++i) {
+        if (interface_row[i] >= 0)
+            h.psi.row(i).head(n_constraint) = G.row(interface_row[i]);
+        else if (part.index[i] >= 0)
+            h.psi.row(i).head(n_constraint) = Xi.row(part.index[i]);
+    }
+    for (int k = 0; k < keep; ++k) {
+        for (int j = 0; j < ni; ++j)
+            h.psi(part.dofs[j], n_constraint + k) = fixed.shapes(j, k);
+        normalise_mode(h.psi.col(n_constraint + k));
+    }
+    if (h.rotation) {
+        const double rb = section_.groove_bottom_radius();
+        for (int node = 0; node < fe.node_count(); ++node)
+            h.psi(RingFe::dof(node, Component::theta), b - 1) = fe.mesh().nodes[node].x() / rb;
     }
 
-    // Layout and block-diagonal assembly.
+    // Reduced stiffness and mass (eqs 15-16), per component for the mode labels.
+    const Eigen::MatrixXd Kpsi = fm.stiffness * h.psi;
+    h.k = h.psi.transpose() * Kpsi;
+    h.k = 0.5 * (h.k + h.k.transpose()).eval();
+    for (int c = 0; c < 3; ++c) {
+        Eigen::MatrixXd pc = Eigen::MatrixXd::Zero(N, b);
+        for (int i = c; i < N; i += 3)
+            pc.row(i) = h.psi.row(i);
+        h.m_c[c] = pc.transpose() * (fm.mass * pc);
+        h.m_c[c] = 0.5 * (h.m_c[c] + h.m_c[c].transpose()).eval();
+    }
+    h.m = h.m_c[0] + h.m_c[1] + h.m_c[2]; // the consistent mass couples only equal components
+    return h;
+}
+
+void CmsRing::assemble_blocks() {
     size_ = 0;
     for (int n = 0; n <= options_.n_fourier; ++n)
         for (int t = 0; t < (n == 0 ? 1 : 2); ++t) {
@@ -356,12 +414,6 @@ Eigen::Matrix<double, Eigen::Dynamic, 6> CmsRing::rigid_body_coordinates() const
     R(constraint_index(1, T::cos, C::z, 1), 4) = -r_half_;
     if (options_.axial_rotation) R(axial_rotation_index(), 5) = section_.groove_bottom_radius();
     return R;
-}
-
-Eigen::VectorXd CmsRing::harmonic_amplitudes(const Eigen::Ref<const Eigen::VectorXd>& q, int n,
-                                             FourierType type) const {
-    const CmsBlock& blk = block(n, type);
-    return harmonics_[n].psi * q.segment(blk.offset, blk.size);
 }
 
 Eigen::Vector3d CmsRing::node_displacement(const Eigen::Ref<const Eigen::VectorXd>& q, int node,

@@ -126,9 +126,6 @@ public:
     /// zero unless CmsOptions::axial_rotation. Exact: zero strain energy.
     Eigen::Matrix<double, Eigen::Dynamic, 6> rigid_body_coordinates() const;
 
-    /// FE harmonic amplitude vector (3 DOF per node, ring_fe.hpp convention) of block (n, type) for q.
-    Eigen::VectorXd harmonic_amplitudes(const Eigen::Ref<const Eigen::VectorXd>& q, int n,
-                                        FourierType type) const;
     /// Physical displacement (u_r, u_theta, u_z) [m] of mesh node `node` at angle theta [rad] for q.
     Eigen::Vector3d node_displacement(const Eigen::Ref<const Eigen::VectorXd>& q, int node,
                                       double theta) const;
@@ -154,6 +151,12 @@ private:
         int n_modes = 0;
         bool rotation = false;
     };
+    /// Reduced data of harmonic n from the FE model and the raceway interface (interface_row: per FE DOF its
+    /// row of G, -1 off the interface; G: the interface functions at the interface DOFs).
+    Harmonic reduce_harmonic(const RingFe& fe, const std::vector<int>& interface_row,
+                             const Eigen::MatrixXd& G, int n) const;
+    /// Block layout of the harmonics and the block-diagonal reduced mass and stiffness.
+    void assemble_blocks();
     void check_z(double z) const;
     /// Fills cos/sin(n theta) for n = 0..N_f and T_m(zeta), T_m(rho) (and derivatives if requested).
     void evaluate(double theta, double z, double* c, double* s, double* tz, double* tr) const;

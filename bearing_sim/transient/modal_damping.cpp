@@ -120,117 +120,125 @@ std::vector<double> running_median(const Y& y, Eigen::Index lo, Eigen::Index hi,
     return out;
 }
 
-} // namespace
+/// The FRF lines of one mode's search window [lo, hi] and the two curves the estimates read.
+struct ModeWindow {
+    const Eigen::VectorXd& f;  ///< line frequencies [Hz]
+    const Eigen::VectorXcd& Y; ///< mobility
+    Eigen::Index lo = -1, hi = -1;
+    double df = 0.0; ///< line spacing [Hz]
+    /// |Y|^2 at line k.
+    double p2(Eigen::Index k) const { return std::norm(Y(k)); }
+    /// Re R = Im Y / w at line k, R = Y / (i w) the receptance.
+    double re_r(Eigen::Index k) const { return Y(k).imag() / (two_pi * f(k)); }
+};
 
-FrfDampingEstimate estimate_frf_damping(const Eigen::VectorXd& f, const Eigen::VectorXcd& Y,
-                                        const Eigen::VectorXd& coherence, double f_nominal,
-                                        const FrfDampingOptions& o) {
-    FrfDampingEstimate e;
-    const Eigen::Index n = f.size();
-    if (Y.size() != n || coherence.size() != n) throw common::Error("FRF damping: line counts differ");
-    common::require_positive("nominal mode frequency", f_nominal, "Hz");
+/// The lines of f inside [f_nominal (1 - w), f_nominal (1 + w)] and the excitation band: sets w.lo, w.hi
+/// (-1 when there is none).
+void find_search_window(ModeWindow& w, double f_nominal, const FrfDampingOptions& o) {
     const double flo = std::max(f_nominal * (1.0 - o.search_width), o.band_min_hz);
     const double fhi = std::min(f_nominal * (1.0 + o.search_width), o.band_max_hz);
-    Eigen::Index lo = -1, hi = -1;
-    for (Eigen::Index k = 0; k < n; ++k) {
-        if (f(k) <= 0.0 || f(k) < flo || f(k) > fhi) continue;
-        if (lo < 0) lo = k;
-        hi = k;
+    for (Eigen::Index k = 0; k < w.f.size(); ++k) {
+        if (w.f(k) <= 0.0 || w.f(k) < flo || w.f(k) > fhi) continue;
+        if (w.lo < 0) w.lo = k;
+        w.hi = k;
     }
-    if (lo < 0 || hi - lo < 4) {
-        e.note = "fewer than 5 FRF lines in the search window";
-        return e;
-    }
-    const double df = f(1) - f(0);
-    auto p2 = [&](Eigen::Index k) { return std::norm(Y(k)); };
-    auto re_r = [&](Eigen::Index k) { return Y(k).imag() / (two_pi * f(k)); };
-    // Robust location: discrete extremes and crossings are searched on running medians, so that the narrow
-    // resonance/anti-resonance pairs leaked in from lightly damped neighbours cannot be taken for the mode;
-    // values and refinements use the raw lines. The peak always uses medians over ~0.2 % of f_nominal (a
-    // narrow peak keeps its location: its skirts are symmetric); crossings and real-part extremes use medians
-    // no wider than 1/16 of the mode's own half-power bandwidth (measured first on the raw lines).
-    const int hm = std::max(0, static_cast<int>(std::lround(1e-3 * f_nominal / df)));
-    const std::vector<double> p2_peak = running_median(p2, lo, hi, hm);
-    Eigen::Index ip0 = lo;
-    for (Eigen::Index k = lo; k <= hi; ++k)
-        if (p2_peak[static_cast<std::size_t>(k - lo)] > p2_peak[static_cast<std::size_t>(ip0 - lo)]) ip0 = k;
+}
+
+/// The line of the mobility peak: the largest running median of |Y|^2 (half-width hm), then the largest raw
+/// line within hm of it.
+Eigen::Index locate_peak(const ModeWindow& w, int hm) {
+    const auto p2 = [&w](Eigen::Index k) { return w.p2(k); };
+    const std::vector<double> p2_peak = running_median(p2, w.lo, w.hi, hm);
+    Eigen::Index ip0 = w.lo;
+    for (Eigen::Index k = w.lo; k <= w.hi; ++k)
+        if (p2_peak[static_cast<std::size_t>(k - w.lo)] > p2_peak[static_cast<std::size_t>(ip0 - w.lo)])
+            ip0 = k;
     Eigen::Index ip = ip0;
-    for (Eigen::Index k = std::max(lo, ip0 - hm); k <= std::min(hi, ip0 + hm); ++k)
+    for (Eigen::Index k = std::max(w.lo, ip0 - hm); k <= std::min(w.hi, ip0 + hm); ++k)
         if (p2(k) > p2(ip)) ip = k;
-    e.coherence = coherence(ip);
-    if (ip == lo || ip == hi) {
-        e.note = "the mobility peak lies at the edge of the search window";
-        return e;
-    }
+    return ip;
+}
 
-    // Crossings of half the peak (k: the line before the crossing), on medians of half-width h, then the raw
-    // crossing nearest to each within the median span.
-    auto crossings = [&](const std::vector<double>& med, int h, double peak, Eigen::Index& ka,
-                         Eigen::Index& kb) {
-        auto p2s = [&](Eigen::Index k) { return med[static_cast<std::size_t>(k - lo)]; };
-        const double half = 0.5 * peak;
-        ka = kb = -1;
-        Eigen::Index ma = -1, mb = -1;
-        for (Eigen::Index k = ip; k > lo; --k)
-            if (p2s(k - 1) < half && p2s(k) >= half) {
-                ma = k - 1;
-                break;
-            }
-        for (Eigen::Index k = ip; k < hi; ++k)
-            if (p2s(k) >= half && p2s(k + 1) < half) {
-                mb = k;
-                break;
-            }
-        auto nearest = [&](Eigen::Index m, bool lower) {
-            Eigen::Index best = -1;
-            for (Eigen::Index k = std::max(lo, m - h); k <= std::min(hi - 1, m + h); ++k) {
-                const bool c =
-                    lower ? (p2(k) < half && p2(k + 1) >= half) : (p2(k) >= half && p2(k + 1) < half);
-                if (c && (best < 0 || std::abs(k - m) < std::abs(best - m))) best = k;
-            }
-            return best >= 0 ? best : m;
-        };
-        if (ma >= 0) ka = nearest(ma, true);
-        if (mb >= 0) kb = nearest(mb, false);
+/// Lines before the half-power crossings below (ka) and above (kb) the peak line ip, -1 where none.
+struct Crossings {
+    Eigen::Index ka = -1, kb = -1;
+    bool found() const { return ka >= 0 && kb >= 0; }
+};
+
+/// Crossings of half the peak value `peak` of |Y|^2: on the running medians `med` (half-width h), then the
+/// raw crossing nearest to each within the median span.
+Crossings half_power_crossings(const ModeWindow& w, Eigen::Index ip, const std::vector<double>& med, int h,
+                               double peak) {
+    const Eigen::Index lo = w.lo, hi = w.hi;
+    auto p2 = [&w](Eigen::Index k) { return w.p2(k); };
+    auto p2s = [&](Eigen::Index k) { return med[static_cast<std::size_t>(k - lo)]; };
+    const double half = 0.5 * peak;
+    Crossings c;
+    Eigen::Index ma = -1, mb = -1;
+    for (Eigen::Index k = ip; k > lo; --k)
+        if (p2s(k - 1) < half && p2s(k) >= half) {
+            ma = k - 1;
+            break;
+        }
+    for (Eigen::Index k = ip; k < hi; ++k)
+        if (p2s(k) >= half && p2s(k + 1) < half) {
+            mb = k;
+            break;
+        }
+    auto nearest = [&](Eigen::Index m, bool lower) {
+        Eigen::Index best = -1;
+        for (Eigen::Index k = std::max(lo, m - h); k <= std::min(hi - 1, m + h); ++k) {
+            const bool x = lower ? (p2(k) < half && p2(k + 1) >= half) : (p2(k) >= half && p2(k + 1) < half);
+            if (x && (best < 0 || std::abs(k - m) < std::abs(best - m))) best = k;
+        }
+        return best >= 0 ? best : m;
     };
-    // The median half-width for crossings and extremes, from the raw bandwidth.
-    int hc = 0;
-    {
-        Eigen::Index ka, kb;
-        crossings(running_median(p2, lo, hi, 0), 0, p2(ip), ka, kb);
-        if (ka >= 0 && kb >= 0) hc = std::min(hm, static_cast<int>((kb - ka) / 16));
-    }
-    const std::vector<double> p2m = running_median(p2, lo, hi, hc);
-    const std::vector<double> rrm = running_median(re_r, lo, hi, hc);
+    if (ma >= 0) c.ka = nearest(ma, true);
+    if (mb >= 0) c.kb = nearest(mb, false);
+    return c;
+}
 
-    // Peak refinement and half-power points.
-    Eigen::Index ka, kb;
-    crossings(p2m, hc, p2(ip), ka, kb);
+/// Estimate 2: the peak refined by a cubic over +-15 % of the bandwidth, the half-power frequencies and
+/// zeta = (f_b - f_a)/(2 f_peak), from the medians p2m of |Y|^2 (half-width hc) around the peak line ip.
+void estimate_half_power(const ModeWindow& w, Eigen::Index ip, const std::vector<double>& p2m, int hc,
+                         FrfDampingEstimate& e) {
+    const Eigen::Index lo = w.lo, hi = w.hi;
+    const double df = w.df;
+    const auto p2 = [&w](Eigen::Index k) { return w.p2(k); };
+    Crossings c = half_power_crossings(w, ip, p2m, hc, p2(ip));
     double peak = p2(ip);
-    e.f_peak_hz = f(ip);
-    if (ka >= 0 && kb >= 0) {
-        const double bw = static_cast<double>(kb - ka); // lines
+    e.f_peak_hz = w.f(ip);
+    if (c.found()) {
+        const double bw = static_cast<double>(c.kb - c.ka); // lines
         const Vertex v =
             fit_vertex(p2, ip, std::max(1, static_cast<int>(std::lround(0.15 * bw))), lo, hi, true);
-        e.f_peak_hz = f(ip) + v.offset * df;
+        e.f_peak_hz = w.f(ip) + v.offset * df;
         peak = v.value;
-        crossings(p2m, hc, peak, ka, kb);
+        c = half_power_crossings(w, ip, p2m, hc, peak);
     } else {
         const Vertex v = fit_vertex(p2, ip, 1, lo, hi, true);
-        e.f_peak_hz = f(ip) + v.offset * df;
+        e.f_peak_hz = w.f(ip) + v.offset * df;
         peak = v.value;
     }
-    if (ka >= 0 && kb >= 0) {
-        e.fa_hz = f(ka) + fit_crossing(p2, ka, 0, lo, hi, 0.5 * peak) * df;
-        e.fb_hz = f(kb) + fit_crossing(p2, kb, 0, lo, hi, 0.5 * peak) * df;
+    if (c.found()) {
+        e.fa_hz = w.f(c.ka) + fit_crossing(p2, c.ka, 0, lo, hi, 0.5 * peak) * df;
+        e.fb_hz = w.f(c.kb) + fit_crossing(p2, c.kb, 0, lo, hi, 0.5 * peak) * df;
         e.zeta_half_power = (e.fb_hz - e.fa_hz) / (2.0 * e.f_peak_hz);
         e.bandwidth_lines = (e.fb_hz - e.fa_hz) / df;
     } else {
         append_note(e.note, "half-power point outside the search window");
     }
+}
 
-    // Real part of the receptance R = Y / (i w): Re R = Im Y / w; discrete extremes on the medians, searched
-    // within twice the half-power distances from the peak when known.
+/// Estimate 1 (eq 22 corrected): the extremes of Re R located on its medians rrm, searched within twice the
+/// half-power distances from the peak line ip when those are known, refined by cubics over 50 % of their
+/// distance from the peak.
+void estimate_real_part(const ModeWindow& w, Eigen::Index ip, const std::vector<double>& rrm,
+                        FrfDampingEstimate& e) {
+    const Eigen::Index lo = w.lo, hi = w.hi;
+    const double df = w.df;
+    const Eigen::VectorXd& f = w.f;
+    const auto re_r = [&w](Eigen::Index k) { return w.re_r(k); };
     auto rrs = [&](Eigen::Index k) { return rrm[static_cast<std::size_t>(k - lo)]; };
     Eigen::Index rlo = lo, rhi = hi;
     if (std::isfinite(e.fa_hz) && std::isfinite(e.fb_hz)) {
@@ -250,19 +258,23 @@ FrfDampingEstimate estimate_frf_damping(const Eigen::VectorXd& f, const Eigen::V
         if (rrs(k) < rrs(imin)) imin = k;
     if (imax == rlo || imin == rhi || imax >= imin) {
         append_note(e.note, "real-part extreme at the edge of the search window");
-    } else {
-        // Fit spans: 50 % of the distance of each extreme from the peak (the extremes are broad, ~zeta f).
-        const int h1 = std::max(1, static_cast<int>(std::lround(0.5 * static_cast<double>(ip - imax))));
-        const int h2 = std::max(1, static_cast<int>(std::lround(0.5 * static_cast<double>(imin - ip))));
-        e.f1_hz = f(imax) + fit_vertex(re_r, imax, h1, rlo, rhi, true).offset * df;
-        e.f2_hz = f(imin) + fit_vertex(re_r, imin, h2, rlo, rhi, false).offset * df;
-        if (e.f2_hz > e.f1_hz && e.f1_hz > 0.0) {
-            e.zeta_real_part = zeta_from_real_part(e.f1_hz, e.f2_hz);
-            if (!std::isfinite(e.bandwidth_lines)) e.bandwidth_lines = (e.f2_hz - e.f1_hz) / df;
-        } else {
-            append_note(e.note, "real-part extremes not separated");
-        }
+        return;
     }
+    // Fit spans: 50 % of the distance of each extreme from the peak (the extremes are broad, ~zeta f).
+    const int h1 = std::max(1, static_cast<int>(std::lround(0.5 * static_cast<double>(ip - imax))));
+    const int h2 = std::max(1, static_cast<int>(std::lround(0.5 * static_cast<double>(imin - ip))));
+    e.f1_hz = f(imax) + fit_vertex(re_r, imax, h1, rlo, rhi, true).offset * df;
+    e.f2_hz = f(imin) + fit_vertex(re_r, imin, h2, rlo, rhi, false).offset * df;
+    if (e.f2_hz > e.f1_hz && e.f1_hz > 0.0) {
+        e.zeta_real_part = zeta_from_real_part(e.f1_hz, e.f2_hz);
+        if (!std::isfinite(e.bandwidth_lines)) e.bandwidth_lines = (e.f2_hz - e.f1_hz) / df;
+    } else {
+        append_note(e.note, "real-part extremes not separated");
+    }
+}
+
+/// The coherence note and the resolution verdict (half-power bandwidth of at least min_bandwidth_lines).
+void judge_resolution(FrfDampingEstimate& e, const FrfDampingOptions& o) {
     if (e.coherence < o.low_coherence)
         append_note(e.note, "coherence at the peak " +
                                 common::format_value(std::round(e.coherence * 1000) / 1000) + " (< " +
@@ -274,6 +286,44 @@ FrfDampingEstimate estimate_frf_damping(const Eigen::VectorXd& f, const Eigen::V
                                 common::format_value(std::round(e.bandwidth_lines * 100) / 100) +
                                 " FRF lines (< " + common::format_value(o.min_bandwidth_lines) +
                                 "); the estimates are an upper bound set by the resolution");
+}
+
+} // namespace
+
+FrfDampingEstimate estimate_frf_damping(const Eigen::VectorXd& f, const Eigen::VectorXcd& Y,
+                                        const Eigen::VectorXd& coherence, double f_nominal,
+                                        const FrfDampingOptions& o) {
+    FrfDampingEstimate e;
+    const Eigen::Index n = f.size();
+    if (Y.size() != n || coherence.size() != n) throw common::Error("FRF damping: line counts differ");
+    common::require_positive("nominal mode frequency", f_nominal, "Hz");
+    ModeWindow w{f, Y};
+    find_search_window(w, f_nominal, o);
+    if (w.lo < 0 || w.hi - w.lo < 4) {
+        e.note = "fewer than 5 FRF lines in the search window";
+        return e;
+    }
+    w.df = f(1) - f(0);
+    // Robust location: discrete extremes and crossings are searched on running medians, so that the narrow
+    // resonance/anti-resonance pairs leaked in from lightly damped neighbours cannot be taken for the mode;
+    // values and refinements use the raw lines. The peak always uses medians over ~0.2 % of f_nominal (a
+    // narrow peak keeps its location: its skirts are symmetric); crossings and real-part extremes use medians
+    // no wider than 1/16 of the mode's own half-power bandwidth (measured first on the raw lines).
+    const int hm = std::max(0, static_cast<int>(std::lround(1e-3 * f_nominal / w.df)));
+    const Eigen::Index ip = locate_peak(w, hm);
+    e.coherence = coherence(ip);
+    if (ip == w.lo || ip == w.hi) {
+        e.note = "the mobility peak lies at the edge of the search window";
+        return e;
+    }
+    const auto p2 = [&w](Eigen::Index k) { return w.p2(k); };
+    const auto re_r = [&w](Eigen::Index k) { return w.re_r(k); };
+    int hc = 0; // median half-width for crossings and extremes, from the raw bandwidth
+    const Crossings raw = half_power_crossings(w, ip, running_median(p2, w.lo, w.hi, 0), 0, p2(ip));
+    if (raw.found()) hc = std::min(hm, static_cast<int>((raw.kb - raw.ka) / 16));
+    estimate_half_power(w, ip, running_median(p2, w.lo, w.hi, hc), hc, e);
+    estimate_real_part(w, ip, running_median(re_r, w.lo, w.hi, hc), e);
+    judge_resolution(e, o);
     return e;
 }
 

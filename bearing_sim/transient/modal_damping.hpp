@@ -1,7 +1,8 @@
 #pragma once
-/// Modal damping of the bearing (paper section 6.2, Table 2; issue 7): three independent estimates per mode.
+/// Modal damping of the bearing (paper section 6.2, Table 2): three independent estimates per mode.
 ///
-/// 1. Real part (eq 22, corrected in NOTES.md): for a viscously damped mode the receptance
+/// 1. Real part (eq 22 as corrected in docs/physics_conventions.md, Corrected equations): for a viscously
+/// damped mode the receptance
 ///    R = 1/(w_n^2 - w^2 + 2 i zeta w_n w) has Re R extremes exactly at w1^2 = w_n^2 (1 - 2 zeta) (maximum)
 ///    and w2^2 = w_n^2 (1 + 2 zeta) (minimum), so 2 zeta = ((w2/w1)^2 - 1)/((w2/w1)^2 + 1), w1 < w2. The
 ///    measured transfer function is the mobility Y = i w R (force to velocity); its receptance R = Y/(i w)

@@ -137,17 +137,7 @@ void NewmarkIntegrator::step() {
     const long long index = stats_.steps + 1;
     sys_.set_time(t1);
     sys_.external_force(t1, fext_);
-    // Predictor: a1 extrapolated from the last accepted accelerations (order limited by the history), x1
-    // and v1 from the Newmark relations.
-    const int order = std::min(opt_.predictor_order, history_);
-    if (order == 0)
-        a1_ = state_.a;
-    else if (order == 1)
-        a1_ = 2.0 * state_.a - a_prev_;
-    else
-        a1_ = 3.0 * state_.a - 3.0 * a_prev_ + a_prev2_;
-    x1_ = state_.x + dt * state_.v + (dt * dt * (0.5 - beta)) * state_.a + (dt * dt * beta) * a1_;
-    v1_ = state_.v + (dt * (1.0 - gamma)) * state_.a + (dt * gamma) * a1_;
+    predict();
     const double ca = 1.0 / (beta * dt * dt), cv = gamma / (beta * dt);
     constexpr double eps = std::numeric_limits<double>::epsilon();
     double previous = 0.0, contraction_max = 0.0;
@@ -173,8 +163,6 @@ void NewmarkIntegrator::step() {
             dn = d_.lpNorm<Eigen::Infinity>();
         }
         if (rn <= r_tol && dn <= d_tol) {
-            last_residual_ = rn;
-            last_tolerance_ = r_tol;
             stats_.max_step_iterations = std::max(stats_.max_step_iterations, k);
             stats_.max_contraction = std::max(stats_.max_contraction, contraction_max);
             break;
@@ -205,6 +193,23 @@ void NewmarkIntegrator::step() {
         previous = rn;
         ++stats_.iterations;
     }
+    accept(t1);
+}
+
+void NewmarkIntegrator::predict() {
+    const double dt = opt_.dt, beta = opt_.beta, gamma = opt_.gamma;
+    const int order = std::min(opt_.predictor_order, history_);
+    if (order == 0)
+        a1_ = state_.a;
+    else if (order == 1)
+        a1_ = 2.0 * state_.a - a_prev_;
+    else
+        a1_ = 3.0 * state_.a - 3.0 * a_prev_ + a_prev2_;
+    x1_ = state_.x + dt * state_.v + (dt * dt * (0.5 - beta)) * state_.a + (dt * dt * beta) * a1_;
+    v1_ = state_.v + (dt * (1.0 - gamma)) * state_.a + (dt * gamma) * a1_;
+}
+
+void NewmarkIntegrator::accept(double t1) {
     state_.t = t1;
     a_prev2_.swap(a_prev_);
     a_prev_.swap(state_.a); // a_prev_ = a0 (a_prev2_ = the one before)

@@ -1,6 +1,6 @@
 #pragma once
 /// Implicit Newmark time integration with modified Newton-Raphson iterations (paper section 5, "Newmark
-/// time integration method in combination with a modified Newton Raphson iteration"; issue 7).
+/// time integration method in combination with a modified Newton Raphson iteration").
 ///
 /// Equations of motion  M a + f_int(x, v; t) = f_ext(t),  M constant.  Newmark (default beta = 1/4,
 /// gamma = 1/2: average acceleration, unconditionally stable, no numerical damping, energy-conserving for
@@ -133,9 +133,6 @@ public:
     const NewmarkState& state() const { return state_; }
     const NewmarkStats& stats() const { return stats_; }
     const NewmarkOptions& options() const { return opt_; }
-    /// Residual inf-norm of the last accepted step [N] and its tolerance [N].
-    double last_residual() const { return last_residual_; }
-    double last_residual_tolerance() const { return last_tolerance_; }
 
 private:
     DynamicSystem& sys_;
@@ -152,13 +149,17 @@ private:
     Eigen::VectorXd x1_, v1_, a1_, fint_, fext_, ma_, r_, d_;
     Eigen::VectorXd a_prev_, a_prev2_; ///< accelerations of the two previous accepted steps
     int history_ = 0;                  ///< previous accelerations available (0..2)
-    double last_residual_ = 0.0, last_tolerance_ = 0.0;
 
     void apply_mass(const Eigen::VectorXd& a, Eigen::VectorXd& out) const;
     /// Tangent at (x, v) at the current system time, K_eff and its inverse.
     void refresh(const Eigen::VectorXd& x, const Eigen::VectorXd& v);
     /// r = f_ext - M a1 - f_int(x1, v1); returns F_ref.
     double residual();
+    /// Predictor of the step: a1 extrapolated from the last accepted accelerations (order limited by the
+    /// history), x1 and v1 from the Newmark relations.
+    void predict();
+    /// Makes (t1, x1, v1, a1) the state and shifts the acceleration history.
+    void accept(double t1);
 };
 
 } // namespace bearing

@@ -1,15 +1,15 @@
 #include "bearing_sim/analysis/bearing_analysis.hpp"
 #include "bearing_sim/config/bearing_config.hpp"
+#include "bearing_sim/contact/rigid_ring_statics.hpp"
 #include "bearing_sim/model/bearing_model.hpp"
 #include "bearing_sim/model/modal.hpp"
-#include "bearing_sim/transient/modal_damping.hpp"
-#include "bearing_sim/contact/rigid_ring_statics.hpp"
 #include "bearing_sim/model/statics.hpp"
-#include "common/physics/ehl_fits.hpp"
-#include "common/table/ehl_table.hpp"
+#include "bearing_sim/transient/modal_damping.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/ehl_fits.hpp"
 #include "common/physics/hertz.hpp"
 #include "common/physics/moes.hpp"
+#include "common/table/ehl_table.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -26,15 +26,8 @@ BearingConfig reference(std::vector<std::string> overrides = {}) {
     return load_bearing_config(std::string(EHLB_SOURCE_DIR) + "/configs/6202.toml", overrides);
 }
 
-RingSection section_of(const BearingConfig& c) {
-    const auto& g = c.geometry;
-    return RingSection::deep_groove_outer(g.outer_diameter, g.width, g.outer_shoulder_diameter,
-                                          g.pitch_diameter, g.ball_diameter, g.outer_conformity,
-                                          g.radial_clearance);
-}
-
 std::shared_ptr<const OuterRing> rigid_ring(const BearingConfig& c) {
-    return std::make_shared<RigidOuterRing>(section_of(c), c.materials.ring_density);
+    return std::make_shared<RigidOuterRing>(ring_section_of(c), c.materials.ring_density);
 }
 
 /// Largest error of the analytic tangent d f_int / dx of `model` at x against central differences with
@@ -159,7 +152,7 @@ TEST(BearingModel, AxialModeWithMasslessBallsIsRingOnAxialStiffness) {
 }
 
 TEST(BearingModel, Figure10To12TrendsAt6000rpm) {
-    // Issue 4 / paper section 6.1: with EHL contacts the contact angle falls and the contact force rises
+    // Paper section 6.1: with EHL contacts the contact angle falls and the contact force rises
     // with speed; the axial mode drops below its dry frequency and the tilting mode rises above it.
     // (The paper also shows the radial and in-plane flexural modes rising; this model has them
     // slightly below dry - see README, "Figure 10" - so they are not asserted here.)

@@ -2,6 +2,7 @@
 // exactness, the raceway map and its smoothness under a moving load.
 #include "bearing_sim/ring/cms.hpp"
 #include "common/core/error.hpp"
+#include "ring_test_support.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -17,6 +18,7 @@
 #include <string>
 
 using namespace bearing;
+using bearing::test::expect_error;
 
 namespace {
 
@@ -150,14 +152,17 @@ Eigen::VectorXd interface_projected_load(const RingFe& fe, const RingSection& s,
     return B * (C.transpose() * B).partialPivLu().solve(g);
 }
 
-template <class F>
-void expect_error(F&& f, const std::string& needle) {
-    try {
-        f();
-        ADD_FAILURE() << "no common::Error thrown (expected '" << needle << "')";
-    } catch (const common::Error& e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+/// Load-point displacement and compliance (u_r, u_z, f^T u) of the full model for the load f at (theta0,
+/// z_c), from harmonics 0..nf: the harmonic loads f cos(n theta0), f sin(n theta0) give u_n cos, u_n sin,
+/// whose sum at theta0 is u_n.
+Eigen::Vector3d full_load_point_response(const RingFe& fe, int nf, const Eigen::VectorXd& f, double zc) {
+    const Eigen::VectorXd nr = fe.raceway_load(zc, 1.0, 0.0), nz = fe.raceway_load(zc, 0.0, 1.0);
+    Eigen::Vector3d out = Eigen::Vector3d::Zero();
+    for (int n = 0; n <= nf; ++n) {
+        const Eigen::VectorXd u = full_static(fe, n, f);
+        out += Eigen::Vector3d(nr.dot(u), nz.dot(u), f.dot(u));
     }
+    return out;
 }
 
 } // namespace
@@ -353,7 +358,7 @@ TEST(Cms, StaticPointLoadMatchesFullModelAwayFromTheLoad) {
 }
 
 TEST(Cms, StaticLoadPointDeflectionMatchesFullModel) {
-    // Issue 4: static deflection under a point load at an arbitrary angle vs the full model, at the load
+    // Static deflection under a point load at an arbitrary angle vs the full model, at the load
     // point. A true point load on the full (Fourier x Q9) model is singular under the load, so the full model
     // gets the load the CMS sees: the 100 N normal point force expressed through the CMS interface functions
     // (interface_projected_load, harmonics 0..N_f, Chebyshev 0..N_c; its generalised forces equal the CMS's
@@ -367,18 +372,6 @@ TEST(Cms, StaticLoadPointDeflectionMatchesFullModel) {
     const double spacing =
         (mesh.nodes[mesh.raceway_nodes.back()].y() - mesh.nodes[mesh.raceway_nodes[0]].y()) /
         static_cast<double>(mesh.raceway_nodes.size() - 1);
-    // Load-point displacement and compliance of the full model for the load f at (theta0, z_c), from
-    // harmonics 0..N_f: the harmonic loads f cos(n theta0), f sin(n theta0) give u_n cos, u_n sin, whose
-    // sum at theta0 is u_n.
-    auto full = [&](const Eigen::VectorXd& f, double zc) {
-        const Eigen::VectorXd nr = md.fe.raceway_load(zc, 1.0, 0.0), nz = md.fe.raceway_load(zc, 0.0, 1.0);
-        Eigen::Vector3d out = Eigen::Vector3d::Zero(); // (u_r, u_z, f^T u)
-        for (int n = 0; n <= nf; ++n) {
-            const Eigen::VectorXd u = full_static(md.fe, n, f);
-            out += Eigen::Vector3d(nr.dot(u), nz.dot(u), f.dot(u));
-        }
-        return out;
-    };
     struct LoadCase {
         double theta0;    ///< [rad]
         double alpha_deg; ///< contact angle of the load point [deg]
@@ -405,7 +398,7 @@ TEST(Cms, StaticLoadPointDeflectionMatchesFullModel) {
         const Eigen::VectorXd q = reduced_static(md.cms, Q);
         const Eigen::Vector2d u_cms = md.cms.raceway_displacement(q, lc.theta0, zc);
         const double c_cms = Q.dot(q);
-        const Eigen::Vector3d fu = full(f, zc);
+        const Eigen::Vector3d fu = full_load_point_response(md.fe, nf, f, zc);
         const Eigen::Vector2d u_full = fu.head<2>();
         const double e_u = (u_cms - u_full).norm() / u_full.norm(), e_c = c_cms / fu(2) - 1.0;
         worst_u = std::max(worst_u, e_u);

@@ -3,6 +3,7 @@
 #include "bearing_sim/ring/ring_mesh.hpp"
 #include "bearing_sim/ring/ring_section.hpp"
 #include "common/core/error.hpp"
+#include "ring_test_support.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -12,22 +13,12 @@
 #include <string>
 
 using namespace bearing;
+using bearing::test::expect_error;
 
 namespace {
 
 constexpr double pi = std::numbers::pi;
 const RingMaterial steel{206e9, 0.3, 7800.0};
-
-/// Expects `f` to throw common::Error whose message contains `needle`.
-template <class F>
-void expect_error(F&& f, const std::string& needle) {
-    try {
-        f();
-        ADD_FAILURE() << "no common::Error thrown (expected '" << needle << "')";
-    } catch (const common::Error& e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-}
 
 /// Mass fraction of the z component of a harmonic vector.
 double z_fraction(const Eigen::SparseMatrix<double>& M, const Eigen::VectorXd& u) {
