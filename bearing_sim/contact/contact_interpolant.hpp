@@ -1,5 +1,5 @@
 #pragma once
-/// A tabulated copy of one contact law at a fixed sum velocity u_s, for the time integration (issue 7):
+/// A tabulated copy of one contact law at a fixed sum velocity u_s, for the time integration:
 /// the EHL laws invert the spring of eq 7 by a bracketed Newton search on every call (~5 us), which would
 /// dominate a Newmark step. The contact geometry and u_s are frozen during a transient (BearingModel's
 /// reference state), so the law is a function of the approach delta alone; it is replaced by piecewise
@@ -42,11 +42,8 @@ public:
 
     double delta_min() const { return delta_min_; } ///< grid start [m]
     double delta_max() const { return delta_max_; } ///< grid end [m]
-    int intervals() const { return intervals_; }    ///< number of grid intervals [-]
-    /// Largest midpoint errors found by the verification (relative, as in the options) [-].
+    /// Largest midpoint force error found by the verification (relative, as in the options) [-].
     double force_error() const { return force_error_; }
-    double stiffness_error() const { return stiffness_error_; }
-    double damping_error() const { return damping_error_; }
 
 private:
     struct Node {
@@ -61,6 +58,7 @@ private:
     double M_ = 0.0, L_ = 0.0;
     unsigned flags_ = 0;
     std::vector<Node> nodes_;
+    /// Largest midpoint errors of force, stiffness and damping found by the verification [-].
     double force_error_ = 0.0, stiffness_error_ = 0.0, damping_error_ = 0.0;
 
     Node node_at(double s) const;

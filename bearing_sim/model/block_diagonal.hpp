@@ -1,5 +1,5 @@
 #pragma once
-/// Block-diagonal matrix-vector product for the transient residual (issue 7 performance).
+/// Block-diagonal matrix-vector product for the transient residual.
 ///
 /// The CMS ring's reduced stiffness and the bearing's mass matrix are block diagonal (one block per Fourier
 /// harmonic and type; 1 x 1 blocks for the balls). A compressed sparse row product spends most of its time on

@@ -50,7 +50,6 @@ public:
     RingFe(RingMesh mesh, RingMaterial material);
 
     const RingMesh& mesh() const { return mesh_; }
-    const RingMaterial& material() const { return material_; }
     int node_count() const { return mesh_.node_count(); }
     int dof_count() const { return 3 * node_count(); }
     /// DOF index of component c of a node.

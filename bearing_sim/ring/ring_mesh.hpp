@@ -44,7 +44,6 @@ struct RingMesh {
     int rows = 0;                 ///< node rows 2 n_r + 1 (radial direction)
 
     int node_count() const { return static_cast<int>(nodes.size()); }
-    int element_count() const { return static_cast<int>(elements.size()); }
     /// Node index at grid column k (axial) and row j (radial).
     int grid_node(int k, int j) const { return k * rows + j; }
 };

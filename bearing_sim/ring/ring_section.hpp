@@ -21,13 +21,13 @@ struct RingSection {
     double groove_radius = 0.0;          ///< groove curvature radius r_g [m]
 
     /// Outer ring of a deep-groove ball bearing: r_g = f_o D, d_o = d_m + D + clearance/2
-    /// (NOTES.md section 4). od, width, shoulder_d, pitch_d d_m, ball_d D, radial clearance [m];
-    /// f_o [-] must be in (0.5, 1). The result is validated.
+    /// (docs/physics_conventions.md, Reference bearing 6202). od, width, shoulder_d, pitch_d d_m, ball_d D,
+    /// radial clearance [m]; f_o [-] must be in (0.5, 1). The result is validated.
     static RingSection deep_groove_outer(double od, double width, double shoulder_d, double pitch_d,
                                          double ball_d, double f_o, double radial_clearance);
 
-    /// The reference DGBB 6202 outer ring of NOTES.md section 4 (OD 35, W 11, shoulder 30.4, d_m 25,
-    /// D 5.953 mm, f_o 0.53, clearance 10 um).
+    /// The reference DGBB 6202 outer ring (docs/physics_conventions.md, Reference bearing 6202: OD 35, W 11,
+    /// shoulder 30.4, d_m 25, D 5.953 mm, f_o 0.53, clearance 10 um).
     static RingSection reference_6202();
 
     /// Throws common::Error naming the quantity and its value for impossible geometry: non-positive or

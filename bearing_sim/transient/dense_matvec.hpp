@@ -1,5 +1,5 @@
 #pragma once
-/// Dense matrix-vector product y = A x for the Newmark corrections (issue 7 performance).
+/// Dense matrix-vector product y = A x for the Newmark corrections.
 ///
 /// The ~120-DOF bearing's effective-matrix inverse is applied once per time step; Eigen's product is built
 /// for the portable SSE2 baseline. This kernel has an AVX2 + FMA clone chosen at run time (GCC

@@ -1,6 +1,6 @@
 #pragma once
 /// Excitation of the transient analysis (paper section 6.2: "a random force ... applied at one rolling
-/// element"; issue 7): a seeded band-limited random force signal and the generalised force vector it acts
+/// element"): a seeded band-limited random force signal and the generalised force vector it acts
 /// through (one ball, or a point on the outer raceway).
 ///
 /// The signal is synthesised in the frequency domain (FFTW, complex-to-real inverse transform of one record

@@ -1,6 +1,6 @@
 #pragma once
 /// Welch-averaged H1 transfer functions and coherence (paper section 6.2: "transfer functions of the
-/// bearing"; issue 7), computed with FFTW, streaming: samples are pushed one at a time, so records of any
+/// bearing"), computed with FFTW, streaming: samples are pushed one at a time, so records of any
 /// length can be analysed without storing them.
 ///
 /// Segments of L samples, hop L (1 - overlap), window w (Hann w_i = sin^2(pi i / L), periodic, or
@@ -51,11 +51,8 @@ public:
     WelchEstimator(const WelchEstimator&) = delete;
     WelchEstimator& operator=(const WelchEstimator&) = delete;
 
-    /// Adds one sample of the input u and of every output channel (y has channels() entries).
+    /// Adds one sample of the input u and of every output channel (y has `channels` entries).
     void push(double u, const double* y);
-    int channels() const { return channels_; }
-    /// Completed segments so far.
-    int averages() const { return averages_; }
     /// The averaged spectra; throws common::Error if no segment is complete.
     FrfEstimate estimate() const;
 

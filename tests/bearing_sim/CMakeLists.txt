@@ -16,7 +16,7 @@ ehlb_add_test(test_ring
   LIBS bearing
   LABELS unit)
 
-# Transient dynamics (issue 7): Newmark + modified Newton-Raphson, excitation, Welch FRFs, modal damping,
+# Transient dynamics: Newmark + modified Newton-Raphson, excitation, Welch FRFs, modal damping,
 # the bearing transient (fast residual path, small-amplitude frequencies, damping pipeline).
 ehlb_add_test(test_transient
   SOURCES

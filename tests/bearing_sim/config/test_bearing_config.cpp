@@ -34,7 +34,7 @@ TEST(BearingConfig, ReferenceBearingLoads) {
     EXPECT_EQ(c.geometry.balls, 8);
     EXPECT_DOUBLE_EQ(c.geometry.ball_diameter, 5.953e-3);
     EXPECT_DOUBLE_EQ(c.operating.axial_load, 60.0);
-    // NOTES.md 4: groove bottom diameter = d_m + D + P_d/2
+    // groove bottom diameter = d_m + D + P_d/2 (docs/physics_conventions.md, Reference bearing 6202)
     EXPECT_NEAR(c.geometry.outer_groove_diameter(), 25e-3 + 5.953e-3 + 5e-6, 1e-15);
     // free contact angle: cos a0 = 1 - P_d/(2 (f_i + f_o - 1) D)
     EXPECT_NEAR(std::cos(c.geometry.free_contact_angle()), 1.0 - 10e-6 / (2 * 0.05 * 5.953e-3), 1e-14);

@@ -1,4 +1,4 @@
-// Excitation, Welch H1 transfer functions and the modal damping estimators (issue 7), including the
+// Excitation, Welch H1 transfer functions and the modal damping estimators, including the
 // end-to-end check: a single-DOF oscillator of known damping integrated by Newmark under the random force
 // and identified by the FRF pipeline.
 #include "bearing_sim/transient/excitation.hpp"

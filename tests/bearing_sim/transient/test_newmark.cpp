@@ -1,4 +1,4 @@
-// Newmark average acceleration with modified Newton-Raphson (issue 7): energy conservation, accuracy order,
+// Newmark average acceleration with modified Newton-Raphson: energy conservation, accuracy order,
 // period error against theory, the modified Newton-Raphson on a nonlinear system, clear failures.
 #include "bearing_sim/transient/newmark.hpp"
 #include "common/core/error.hpp"
