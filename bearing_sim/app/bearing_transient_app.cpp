@@ -35,14 +35,14 @@ std::string mobility_key(int k, const std::string& label) {
 
 // --- CSV -------------------------------------------------------------------------------------------------
 
-common::Table damping_table(const TransientResult& r) {
+common::Table damping_table(const BearingTransientResult& r) {
     using namespace field;
     common::Table t({mode.name, f.name, label.name, participation.name, f_peak.name, zeta_real_part.name,
                      f1.name, f2.name, zeta_half_power.name, fa.name, fb.name, bandwidth_lines.name,
                      resolved.name, coherence_peak.name, zeta_eigen.name, f_eigen.name, zeta_projection.name,
                      note.name});
     for (std::size_t k = 0; k < r.modes.size(); ++k) {
-        const ModeDamping& d = r.modes[k];
+        const TransientModeDamping& d = r.modes[k];
         t.row()
             .add(static_cast<double>(k + 1))
             .add(d.mode.f_hz)
@@ -66,7 +66,7 @@ common::Table damping_table(const TransientResult& r) {
     return t;
 }
 
-void write_modal_damping_csv(const fs::path& dir, const BearingConfig& cfg, const TransientResult& r) {
+void write_modal_damping_csv(const fs::path& dir, const BearingConfig& cfg, const BearingTransientResult& r) {
     const TransientSettings& ts = cfg.transient;
     common::write_text_atomic(
         dir / "modal_damping.csv",
@@ -79,7 +79,7 @@ void write_modal_damping_csv(const fs::path& dir, const BearingConfig& cfg, cons
 }
 
 /// Mobility of the excited modes on the lines of the force band.
-void write_mobility_csv(const fs::path& dir, const BearingConfig& cfg, const TransientResult& r,
+void write_mobility_csv(const fs::path& dir, const BearingConfig& cfg, const BearingTransientResult& r,
                         const Eigen::MatrixXcd& H, const Eigen::MatrixXd& coh) {
     const TransientSettings& ts = cfg.transient;
     const int m = static_cast<int>(r.modes.size());
@@ -134,7 +134,7 @@ struct BandFrf {
     std::vector<double> h_re, h_im, coherence, syy;
 };
 
-BandFrf band_frf(const TransientResult& r, const BandLines& band, const Eigen::MatrixXcd& H,
+BandFrf band_frf(const BearingTransientResult& r, const BandLines& band, const Eigen::MatrixXcd& H,
                  const Eigen::MatrixXd& coh) {
     const std::size_t channels = r.modes.size() + 1;
     BandFrf b;
@@ -159,7 +159,7 @@ std::string h5_path(const std::string& group, const OutputField& f) {
     return group + "/" + f.h5_name();
 }
 
-void write_transient_attributes(common::h5::File& h, const BearingConfig& cfg, const TransientResult& r) {
+void write_transient_attributes(common::h5::File& h, const BearingConfig& cfg, const BearingTransientResult& r) {
     using namespace field;
     write_provenance_attributes(h, cfg, "transient");
     h.set_attribute("/", contact_damping.name, to_string(cfg.contact.damping));
@@ -177,7 +177,7 @@ void write_transient_attributes(common::h5::File& h, const BearingConfig& cfg, c
 }
 
 /// Time, force, static and sampled states, modal coordinates, drive-point velocity.
-void write_time_signals(common::h5::File& h, const TransientResult& r, std::size_t n) {
+void write_time_signals(common::h5::File& h, const BearingTransientResult& r, std::size_t n) {
     const auto N = static_cast<std::size_t>(r.samples);
     const std::size_t m = r.modes.size();
     std::vector<double> time(N);
@@ -217,7 +217,7 @@ void write_time_signals(common::h5::File& h, const TransientResult& r, std::size
 }
 
 /// /modes (frequencies, labels, shapes, participations) and /damping (the estimates per mode).
-void write_modes_and_damping(common::h5::File& h, const TransientResult& r, std::size_t n) {
+void write_modes_and_damping(common::h5::File& h, const BearingTransientResult& r, std::size_t n) {
     std::vector<double> shapes;
     std::string labels;
     for (std::size_t k = 0; k < r.modes.size(); ++k) {
@@ -225,20 +225,20 @@ void write_modes_and_damping(common::h5::File& h, const TransientResult& r, std:
         shapes.insert(shapes.end(), mode.shape.data(), mode.shape.data() + mode.shape.size());
         labels += (k ? "," : "") + mode.label;
     }
-    const auto per_mode_value = [&](double (*get)(const ModeDamping&)) {
+    const auto per_mode_value = [&](double (*get)(const TransientModeDamping&)) {
         std::vector<double> v;
-        for (const ModeDamping& d : r.modes)
+        for (const TransientModeDamping& d : r.modes)
             v.push_back(get(d));
         return v;
     };
     const std::string fp = h5_path("/modes", field::f);
-    h.write(fp, per_mode_value([](const ModeDamping& d) { return d.mode.f_hz; }));
+    h.write(fp, per_mode_value([](const TransientModeDamping& d) { return d.mode.f_hz; }));
     h.set_attribute(fp, "labels", labels);
     h.write(h5_path("/modes", field::shapes), shapes, {r.modes.size(), n});
     const std::string pp = h5_path("/modes", field::participation);
-    h.write(pp, per_mode_value([](const ModeDamping& d) { return d.participation; }));
+    h.write(pp, per_mode_value([](const TransientModeDamping& d) { return d.participation; }));
     h.set_attribute(pp, "unit", field::participation.unit);
-    using D = ModeDamping;
+    using D = TransientModeDamping;
     const std::pair<const OutputField*, double (*)(const D&)> estimates[] = {
         {&field::zeta_real_part, [](const D& d) { return d.frf.zeta_real_part; }},
         {&field::zeta_half_power, [](const D& d) { return d.frf.zeta_half_power; }},
@@ -258,7 +258,7 @@ void write_modes_and_damping(common::h5::File& h, const TransientResult& r, std:
                     "per mode (order of /modes); NaN = not estimated (see modal_damping.csv)");
 }
 
-void write_frf(common::h5::File& h, const TransientResult& r, const TransientSettings& ts,
+void write_frf(common::h5::File& h, const BearingTransientResult& r, const TransientSettings& ts,
                const BandLines& band, const BandFrf& b) {
     const std::size_t l0 = band.first, lines = band.count, channels = r.modes.size() + 1;
     h.write(h5_path("/frf", field::frequency),
@@ -279,7 +279,7 @@ void write_frf(common::h5::File& h, const TransientResult& r, const TransientSet
 }
 
 /// The model linearised at the static state (for the exact linear mobility).
-void write_linear_model(common::h5::File& h, const TransientResult& r) {
+void write_linear_model(common::h5::File& h, const BearingTransientResult& r) {
     const std::pair<const OutputField*, const Eigen::MatrixXd*> matrices[] = {
         {&field::mass, &r.mass}, {&field::stiffness, &r.stiffness}, {&field::damping, &r.damping}};
     for (const auto& [f, A] : matrices) {
@@ -293,7 +293,7 @@ void write_linear_model(common::h5::File& h, const TransientResult& r) {
                     "model linearised at the static state (for the exact linear mobility)");
 }
 
-void write_newmark_counters(common::h5::File& h, const TransientResult& r) {
+void write_newmark_counters(common::h5::File& h, const BearingTransientResult& r) {
     h.create_group("/newmark");
     h.set_attribute("/newmark", field::steps.name, static_cast<std::int64_t>(r.newmark.steps));
     h.set_attribute("/newmark", field::iterations.name, static_cast<std::int64_t>(r.newmark.iterations));
@@ -306,7 +306,7 @@ void write_newmark_counters(common::h5::File& h, const TransientResult& r) {
     h.set_attribute("/newmark", field::wall.name, r.integration_wall_s);
 }
 
-void write_transient_h5(const fs::path& dir, const BearingConfig& cfg, const TransientResult& r, int n,
+void write_transient_h5(const fs::path& dir, const BearingConfig& cfg, const BearingTransientResult& r, int n,
                         const Eigen::MatrixXcd& H, const Eigen::MatrixXd& coh) {
     const BandLines band = band_lines(r.frf.frequency_hz, cfg.transient);
     const BandFrf b = band_frf(r, band, H, coh);
@@ -326,7 +326,7 @@ void write_transient_h5(const fs::path& dir, const BearingConfig& cfg, const Tra
     tmp.commit();
 }
 
-void write_outputs(const fs::path& dir, const BearingConfig& cfg, const TransientResult& r, int n) {
+void write_outputs(const fs::path& dir, const BearingConfig& cfg, const BearingTransientResult& r, int n) {
     write_modal_damping_csv(dir, cfg, r);
     const Eigen::MatrixXcd H = r.frf.h1();
     const Eigen::MatrixXd coh = r.frf.coherence();
@@ -365,11 +365,11 @@ std::function<void(double)> transient_progress() {
     };
 }
 
-double steps_per_second(const TransientResult& r) {
+double steps_per_second(const BearingTransientResult& r) {
     return r.integration_wall_s > 0 ? r.newmark.steps / r.integration_wall_s : 0.0;
 }
 
-void log_transient_summary(std::ostream& log, const TransientResult& r) {
+void log_transient_summary(std::ostream& log, const BearingTransientResult& r) {
     log << "Newmark: " << r.newmark.steps << " steps (dt = " << r.dt << " s) in " << r.integration_wall_s
         << " s (" << std::round(steps_per_second(r)) << " steps/s), " << r.newmark.iterations
         << " corrections, " << r.newmark.residual_evaluations << " residuals, " << r.newmark.tangent_updates
@@ -384,10 +384,10 @@ void log_transient_summary(std::ostream& log, const TransientResult& r) {
     if (!notes.outer.empty()) log << "outer contacts at the static state: " << notes.outer << "\n";
 }
 
-nlohmann::json transient_modes_json(const TransientResult& r) {
+nlohmann::json transient_modes_json(const BearingTransientResult& r) {
     using namespace field;
     nlohmann::json j = nlohmann::json::array();
-    for (const ModeDamping& d : r.modes)
+    for (const TransientModeDamping& d : r.modes)
         j.push_back({{f.name, d.mode.f_hz},
                      {label.name, d.mode.label},
                      {zeta_real_part.name, json_number(d.frf.zeta_real_part)},
@@ -405,7 +405,7 @@ nlohmann::json transient_modes_json(const TransientResult& r) {
     return j;
 }
 
-nlohmann::json transient_json(const BearingConfig& cfg, const TransientResult& r, const fs::path& out) {
+nlohmann::json transient_json(const BearingConfig& cfg, const BearingTransientResult& r, const fs::path& out) {
     using namespace field;
     nlohmann::json j = json_header(cfg, "transient");
     const ContactNotes notes = bearing::contact_notes(r.statics.balls);
@@ -431,12 +431,12 @@ nlohmann::json transient_json(const BearingConfig& cfg, const TransientResult& r
     return j;
 }
 
-void print_modal_damping(std::ostream& os, const TransientResult& r) {
+void print_modal_damping(std::ostream& os, const BearingTransientResult& r) {
     using namespace field;
     common::Table t({mode.name, f.name, label.name, f_peak.name, zeta_real_part.name, zeta_half_power.name,
                      zeta_eigen.name, zeta_projection.name, bandwidth_lines.name, coherence_peak.name});
     for (std::size_t k = 0; k < r.modes.size(); ++k) {
-        const ModeDamping& d = r.modes[k];
+        const TransientModeDamping& d = r.modes[k];
         if (!d.excited) continue;
         t.row()
             .add(static_cast<double>(k + 1))
@@ -464,7 +464,7 @@ int run_transient_command(const CommonOptions& o) {
     common::ensure_output_directory(out);
     const auto ring = build_outer_ring(cfg);
     echo_transient_case(log, cfg, *ring);
-    const TransientResult r = run_transient(cfg, ring, transient_progress());
+    const BearingTransientResult r = run_bearing_transient(cfg, ring, transient_progress());
     write_outputs(out, cfg, r, static_cast<int>(r.force_vector.size()));
     log_transient_summary(log, r);
     if (o.json)
