@@ -26,7 +26,7 @@ target_include_directories(ehl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ehl PUBLIC common Eigen3::Eigen PkgConfig::FFTW3 ehlb::options
   PRIVATE nlohmann_json::nlohmann_json)
 
-# The only library that links MPI: the sweep's scheduler and RAII session.
+# The only library that links MPI: the sweep's scheduler and its MPI environment.
 add_library(ehl_sweep sweep/sweep_mpi.cpp)
 target_link_libraries(ehl_sweep PUBLIC ehl MPI::MPI_CXX ehlb::options)
 

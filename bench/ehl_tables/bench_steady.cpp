@@ -1,4 +1,4 @@
-// Benchmark of the steady EHL solver (issue 3, item 6).
+// Benchmark of the steady EHL solver.
 //   ehl_bench [--table]           : table of wall/CPU time, cycles and work units per solve at 65^2 ..
 //                                   513^2 for (M, L) = (200, 10), kappa = 1 and 0.1 (best of `repeats` runs;
 //                                   the first, cold run includes FFTW planning and first memory touch and is
@@ -7,8 +7,8 @@
 //                                   variables override solver settings, see `ehl_bench --help`).
 // Malformed or out-of-range numbers (arguments and EHL_* variables) are rejected with common::Error.
 #include "common/core/error.hpp"
-#include "ehl_tables/multigrid/grid.hpp"
 #include "ehl_tables/app/heap_policy.hpp"
+#include "ehl_tables/multigrid/grid.hpp"
 #include "ehl_tables/steady/steady_solver.hpp"
 
 #include <algorithm>

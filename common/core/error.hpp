@@ -1,5 +1,5 @@
 #pragma once
-/// Project error type and always-on argument checks (design rule 5).
+/// Project error type and always-on argument checks.
 ///
 /// Every check throws common::Error with a message naming the quantity, its value, its unit and the
 /// allowed range, e.g. "kappa = 1.2 is out of range [0.03, 1]". Only main() catches.

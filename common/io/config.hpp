@@ -1,5 +1,5 @@
 #pragma once
-/// Strict TOML configuration (design rule 4): a schema lists every key once, with its type, unit,
+/// Strict TOML configuration: a schema lists every key once, with its type, unit,
 /// default (or "required"), allowed range and a one-line doc. Parsing a file against it rejects unknown
 /// keys, wrong types, missing required keys, non-finite numbers and out-of-range values with a message
 /// naming the key and its file position; `--set key=value` overrides are applied on top.

@@ -186,10 +186,6 @@ void File::write(const std::string& path, std::span<const std::int32_t> data,
                  const std::vector<std::size_t>& dims) {
     write_raw(path, H5T_NATIVE_INT32, data.data(), data.size(), dims);
 }
-void File::write(const std::string& path, std::span<const std::int64_t> data,
-                 const std::vector<std::size_t>& dims) {
-    write_raw(path, H5T_NATIVE_INT64, data.data(), data.size(), dims);
-}
 
 void File::write_text(const std::string& path, const std::string& text) {
     create_group(parent_of(path));
@@ -305,9 +301,6 @@ Array<double> File::read_double(const std::string& path) const {
 }
 Array<std::int32_t> File::read_int32(const std::string& path) const {
     return read_array<std::int32_t>(path, H5T_NATIVE_INT32, H5T_INTEGER);
-}
-Array<std::int64_t> File::read_int64(const std::string& path) const {
-    return read_array<std::int64_t>(path, H5T_NATIVE_INT64, H5T_INTEGER);
 }
 
 void File::replace_attribute(std::int64_t obj, const std::string& name) {

@@ -1,8 +1,8 @@
 #pragma once
-/// RAII access to HDF5 files (design rule 6). Every HDF5 return code is checked; a failure throws
+/// RAII access to HDF5 files. Every HDF5 return code is checked; a failure throws
 /// common::Error naming the file, the object path and the operation. hdf5.h stays out of this header.
 ///
-/// Datasets are contiguous row-major arrays of double, int32 or int64 with explicit dimensions;
+/// Datasets are contiguous row-major arrays of double or int32 with explicit dimensions;
 /// attributes are scalars, strings or double vectors on any object ("/" is the root group).
 
 #include <cstdint>
@@ -30,7 +30,7 @@ private:
     std::int64_t id_ = -1;
 };
 
-/// A double, int32 or int64 array read from a dataset, with its dimensions.
+/// A double or int32 array read from a dataset, with its dimensions.
 template <class T>
 struct Array {
     std::vector<T> data;
@@ -43,7 +43,6 @@ class File {
 public:
     enum class Mode { read_only, read_write };
 
-    /// Creates (truncating) a file.
     /// Creates (truncates) a file; `userblock` bytes [0 or a power of two >= 512] are reserved at its start.
     static File create(const std::filesystem::path& path, std::size_t userblock = 0);
     /// Opens an existing file; throws if it is missing or not an HDF5 file.
@@ -62,8 +61,6 @@ public:
     void write(const std::string& path, std::span<const double> data, const std::vector<std::size_t>& dims);
     void write(const std::string& path, std::span<const std::int32_t> data,
                const std::vector<std::size_t>& dims);
-    void write(const std::string& path, std::span<const std::int64_t> data,
-               const std::vector<std::size_t>& dims);
     /// One-dimensional convenience overloads.
     void write(const std::string& path, const std::vector<double>& data) { write(path, data, {data.size()}); }
 
@@ -74,7 +71,6 @@ public:
 
     Array<double> read_double(const std::string& path) const;
     Array<std::int32_t> read_int32(const std::string& path) const;
-    Array<std::int64_t> read_int64(const std::string& path) const;
     /// Dimensions of a dataset.
     std::vector<std::size_t> dims(const std::string& path) const;
 

@@ -1,7 +1,7 @@
 #include "common/physics/contact_law.hpp"
 
-#include "common/physics/ehl_spring.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/ehl_spring.hpp"
 #include "common/physics/moes.hpp"
 
 #include <cmath>
@@ -63,15 +63,19 @@ unsigned m_flags(double M) {
 
 } // namespace
 
-ContactResponse EhlFitLaw::evaluate(double delta, double delta_rate, double u_s) const {
+std::optional<ContactResponse> dry_without_speed(const HertzGeometry& g, double delta, double delta_rate,
+                                                 double u_s) {
     require_finite("approach", delta, "m");
     require_finite("approach rate", delta_rate, "m/s");
     require_non_negative("u_s", u_s, "m/s");
-    if (u_s == 0.0) {
-        ContactResponse r = DryHertzLaw(g_).evaluate(delta, delta_rate, u_s);
-        r.flags |= contact_flag_dry_no_speed;
-        return r;
-    }
+    if (u_s != 0.0) return std::nullopt;
+    ContactResponse r = DryHertzLaw(g).evaluate(delta, delta_rate, u_s);
+    r.flags |= contact_flag_dry_no_speed;
+    return r;
+}
+
+ContactResponse EhlFitLaw::evaluate(double delta, double delta_rate, double u_s) const {
+    if (const auto dry = dry_without_speed(g_, delta, delta_rate, u_s)) return *dry;
     const MoesParameters unit = moes_parameters(1.0, g_.e_prime, g_.Rx, lub_.eta0, lub_.alpha, u_s);
     const double L = unit.L;
     require_range("L", L, fit_domain.L_min, fit_domain.L_max);

@@ -7,6 +7,7 @@
 #include "common/physics/lubricant.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace common {
@@ -87,6 +88,12 @@ public:
 private:
     HertzGeometry g_;
 };
+
+/// The common start of a lubricated law's evaluate: checks the state (finite approach [m] and rate [m/s],
+/// u_s >= 0 [m/s]); without speed (u_s = 0) the contact is dry, and the dry Hertz response is returned,
+/// flagged contact_flag_dry_no_speed; otherwise nullopt.
+std::optional<ContactResponse> dry_without_speed(const HertzGeometry& g, double delta, double delta_rate,
+                                                 double u_s);
 
 /// Damping source of the EHL laws.
 enum class DampingModel {

@@ -1,11 +1,12 @@
 #pragma once
-/// The paper's analytic curve fits, in the corrected form of NOTES.md 2:
-/// Delta_inf(M, L) = 1 - p(L) M^q(L) for kappa = 1 (eq 6), 0.22 (eqs 23-24), 0.05 (eqs 25-26),
+/// The paper's analytic curve fits, in their corrected form (docs/physics_conventions.md, Corrected
+/// equations): Delta_inf(M, L) = 1 - p(L) M^q(L) for kappa = 1 (eq 6), 0.22 (eqs 23-24), 0.05 (eqs 25-26),
 /// interpolated linearly in ln(kappa) in between, and the circular-contact damping C = r M^s (eq 11).
 
 namespace common {
 
-/// Validity box of the fits (NOTES.md 2: roughly M in [5, 2000], L in [0, 25], kappa in [0.05, 1]).
+/// Validity box of the fits: roughly M in [5, 2000], L in [0, 25], kappa in [0.05, 1]
+/// (docs/physics_conventions.md, Conventions).
 struct FitDomain {
     double M_min = 5.0;
     double M_max = 2000.0;

@@ -1,5 +1,5 @@
 #pragma once
-/// Complete elliptic integrals in the paper's convention (NOTES.md section 1).
+/// Complete elliptic integrals in the paper's convention (docs/physics_conventions.md, Conventions).
 ///
 /// The paper writes K = K(1 - kappa^2), E = E(1 - kappa^2): the argument is the *parameter*
 /// m = 1 - kappa^2, whereas std::comp_ellint_1/2 take the *modulus* k = sqrt(m).
@@ -17,7 +17,7 @@ struct EllipticKE {
 EllipticKE elliptic_ke(double kappa);
 
 /// Radii ratio D = Rx/Ry of a Hertzian contact of ellipticity kappa = a/b:
-/// D = kappa^2 (K - E) / (E - kappa^2 K) (NOTES.md; monotone increasing, D(1) = 1).
+/// D = kappa^2 (K - E) / (E - kappa^2 K) (exact Hertz relation; monotone increasing, D(1) = 1).
 double radii_ratio_from_ellipticity(double kappa);
 
 /// Inverse of radii_ratio_from_ellipticity: the exact ellipticity kappa in (0, 1] for D = Rx/Ry in

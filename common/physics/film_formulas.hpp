@@ -1,5 +1,6 @@
 #pragma once
-/// Published film-thickness formulas used as independent references (NOTES.md 3).
+/// Published film-thickness formulas used as independent references (docs/physics_conventions.md,
+/// Validation formulas).
 
 namespace common {
 

@@ -1,5 +1,6 @@
 #pragma once
-/// Hertz theory of the dry elliptical point contact in the paper's conventions (Appendix B, NOTES.md 1).
+/// Hertz theory of the dry elliptical point contact in the paper's conventions (Appendix B;
+/// docs/physics_conventions.md, Conventions).
 ///
 /// x is the rolling (flow) direction, kappa = a/b <= 1, R = (1/Rx + 1/Ry)^-1 and
 /// 2/E' = (1 - nu1^2)/E1 + (1 - nu2^2)/E2.

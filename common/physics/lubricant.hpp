@@ -1,6 +1,7 @@
 #pragma once
-/// Pressure-viscosity and pressure-density laws of the lubricant (section 3 of the paper, NOTES.md 1),
-/// in dimensional form and in the Hertzian-scaled form used by the EHL solver (P = p/p_h).
+/// Pressure-viscosity and pressure-density laws of the lubricant (section 3 of the paper;
+/// docs/physics_conventions.md, Conventions), in dimensional form and in the Hertzian-scaled form used by the
+/// EHL solver (P = p/p_h).
 
 #include <string>
 #include <string_view>
@@ -79,7 +80,7 @@ struct ScaledLubricant {
 ScaledLubricant scale(const Lubricant& lub, double p_h);
 
 /// Scaled laws from the dimensionless alpha_bar and the closure alpha_ref [1/Pa] that fixes
-/// p_h = alpha_bar/alpha_ref (NOTES.md 1: (M, L, kappa) alone do not close Roelands/Dowson-Higginson).
+/// p_h = alpha_bar/alpha_ref ((M, L, kappa) alone do not close Roelands/Dowson-Higginson).
 ScaledLubricant scale_with_closure(ViscosityModel v, DensityModel d, double alpha_bar, double alpha_ref,
                                    double z = roelands_z_default, double p0 = roelands_p0_default);
 

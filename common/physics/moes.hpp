@@ -1,7 +1,7 @@
 #pragma once
 /// Dimensionless groups of the EHL point contact: Moes M, L (Appendix B), the Hertzian-scaling
 /// parameters alpha-bar and lambda (eq 2 and footnote), Omega (eq 5) and the damping scaling (eq 9).
-/// u_s is always the *sum* velocity u1 + u2 [m/s] (NOTES.md 1).
+/// u_s is always the *sum* velocity u1 + u2 [m/s] (docs/physics_conventions.md, Conventions).
 
 #include "common/physics/hertz.hpp"
 
@@ -42,8 +42,8 @@ double damping_dimensionless(const HertzGeometry& g, double load, double u_s, do
 double damping_dimensional(const HertzGeometry& g, double load, double u_s, double C);
 
 /// Factor s(kappa, M) with H_hertz = s H_moes, converting a film thickness in Moes units
-/// (h/Rx (E' Rx/(eta0 u_s))^(1/2)) to the Hertzian scaling h/c (NOTES.md 3):
-/// s = (2/(1+D)) (E/K) (pi (1+D)/(6 kappa E M))^(2/3).
+/// (h/Rx (E' Rx/(eta0 u_s))^(1/2)) to the Hertzian scaling h/c (docs/physics_conventions.md, Validation
+/// formulas): s = (2/(1+D)) (E/K) (pi (1+D)/(6 kappa E M))^(2/3).
 double moes_to_hertz_film_factor(double M, double kappa);
 
 } // namespace common

@@ -1,5 +1,5 @@
 #pragma once
-/// The EHL contact law driven by a precomputed table (issue 5): the spring of eq 7 / eq 10 with
+/// The EHL contact law driven by a precomputed table: the spring of eq 7 / eq 10 with
 /// Delta_inf interpolated from the table instead of the paper's fits, and the damping of each contact
 /// from the table's C (eq 9) where it has valid values, else from eq 11 (flagged). Beyond the damping jobs'
 /// M range the table's C continues as the power law through its two end cases (the form of eq 11, but

@@ -34,8 +34,6 @@ public:
     bool covers(double M, double L, double kappa) const;
     /// Throws common::Error naming the query when !covers(M, L, kappa) or w < 0.
     ImpedanceSample evaluate(double M, double L, double kappa, double w) const;
-    /// The w axis (w[0] = 0) [-].
-    const std::vector<double>& w() const { return w_; }
 
 private:
     std::vector<double> w_;

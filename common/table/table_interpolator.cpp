@@ -1,7 +1,7 @@
 #include "common/table/table_interpolator.hpp"
 
-#include "common/physics/contact_law.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/contact_law.hpp"
 #include "common/table/interpolation.hpp"
 
 #include <cassert>
@@ -63,90 +63,100 @@ TableField::TableField(const EhlTable& t, const std::vector<double>& values,
     L_ = t.L();
     for (double k : t.kappa())
         lnk_.push_back(std::log(k));
-    M_min_ = t.M().front();
-    M_max_ = t.M().back();
-    const std::size_t nM = t.M().size();
     lines_.resize(t.kappa().size() * t.L().size());
-    for (std::size_t ik = 0; ik < t.kappa().size(); ++ik) {
+    for (std::size_t ik = 0; ik < t.kappa().size(); ++ik)
         for (std::size_t iL = 0; iL < t.L().size(); ++iL) {
             Line& ln = lines_[ik * t.L().size() + iL];
-            ln.y.resize(nM);
-            ln.slope.assign(nM, 0.0);
-            ln.valid.assign(nM, 0);
-            ln.log1m = kind_ == Kind::approach;
-            for (std::size_t m = 0; m < nM; ++m) {
-                const std::size_t i = t.index(ik, iL, m);
-                ln.valid[m] = status[i] == ok_status && std::isfinite(values[i]);
-                if (ln.valid[m] && kind_ == Kind::approach && !(values[i] < 1.0)) ln.log1m = false;
-            }
-            for (std::size_t m = 0; m < nM; ++m) {
-                const double v = values[t.index(ik, iL, m)];
-                if (kind_ == Kind::power) {
-                    ln.valid[m] = ln.valid[m] && v > 0.0;
-                    ln.y[m] = ln.valid[m] ? std::log(v) : 0.0;
-                } else if (ln.log1m) {
-                    ln.y[m] = ln.valid[m] ? std::log(1.0 - v) : 0.0;
-                } else {
-                    ln.y[m] = ln.valid[m] ? v : 0.0;
-                }
-            }
-            // PCHIP slopes on each run of valid nodes; a single invalid node inside a run is bridged.
-            ln.bridged.assign(nM, 0);
-            for (std::size_t m = 1; m + 1 < nM; ++m)
-                ln.bridged[m] = !ln.valid[m] && ln.valid[m - 1] && ln.valid[m + 1];
-            std::size_t a = 0;
-            while (a < nM) {
-                if (!ln.valid[a]) {
-                    ++a;
-                    continue;
-                }
-                std::vector<std::size_t> idx{a};
-                std::size_t b = a;
-                while (b + 1 < nM && (ln.valid[b + 1] || ln.bridged[b + 1])) {
-                    ++b;
-                    if (ln.valid[b]) idx.push_back(b);
-                }
-                if (idx.size() >= 2) {
-                    std::vector<double> x, y, d(idx.size());
-                    for (std::size_t i : idx) {
-                        x.push_back(lnM_[i]);
-                        y.push_back(ln.y[i]);
-                    }
-                    pchip_slopes(x, y, d);
-                    for (std::size_t k = 0; k < idx.size(); ++k)
-                        ln.slope[idx[k]] = d[k];
-                }
-                a = b + 1;
-            }
-            // Power-law tails from the two end nodes, joined C1.
-            auto tail = [&](std::size_t i0, std::size_t i1, double& ta, double& tb) {
-                if (nM < 2 || !ln.valid[i0] || !ln.valid[i1]) return false;
-                double y0 = ln.y[i0], y1 = ln.y[i1];
-                if (kind_ == Kind::approach && !ln.log1m) {
-                    if (!(y0 < 1.0 && y1 < 1.0)) return false;
-                    y0 = std::log(1.0 - y0);
-                    y1 = std::log(1.0 - y1);
-                }
-                tb = (y1 - y0) / (lnM_[i1] - lnM_[i0]);
-                ta = y1 - tb * lnM_[i1];
-                return std::isfinite(ta) && std::isfinite(tb);
-            };
-            ln.first = 0;
-            while (ln.first + 1 < nM && !ln.valid[ln.first])
-                ++ln.first;
-            ln.last = nM - 1;
-            while (ln.last > 0 && !ln.valid[ln.last])
-                --ln.last;
-            if (nM >= 2 && ln.last > ln.first) {
-                const std::size_t a = ln.first, b = ln.last;
-                ln.upper_ok = tail(b - 1, b, ln.upper_a, ln.upper_b);
-                ln.lower_ok = tail(a + 1, a, ln.lower_a, ln.lower_b);
-                // Matching end slopes make the join C1.
-                const bool linear_y = kind_ == Kind::approach && !ln.log1m;
-                if (ln.upper_ok) ln.slope[b] = linear_y ? -ln.upper_b * (1.0 - ln.y[b]) : ln.upper_b;
-                if (ln.lower_ok) ln.slope[a] = linear_y ? -ln.lower_b * (1.0 - ln.y[a]) : ln.lower_b;
-            }
+            set_values(ln, t, values, status, ik, iL);
+            set_slopes(ln);
+            set_tails(ln);
         }
+}
+
+void TableField::set_values(Line& ln, const EhlTable& t, const std::vector<double>& values,
+                            const std::vector<std::int32_t>& status, std::size_t ik, std::size_t iL) const {
+    const std::size_t nM = t.M().size();
+    ln.y.resize(nM);
+    ln.slope.assign(nM, 0.0);
+    ln.valid.assign(nM, 0);
+    ln.log1m = kind_ == Kind::approach;
+    for (std::size_t m = 0; m < nM; ++m) {
+        const std::size_t i = t.index(ik, iL, m);
+        ln.valid[m] = status[i] == ok_status && std::isfinite(values[i]);
+        if (ln.valid[m] && kind_ == Kind::approach && !(values[i] < 1.0)) ln.log1m = false;
+    }
+    for (std::size_t m = 0; m < nM; ++m) {
+        const double v = values[t.index(ik, iL, m)];
+        if (kind_ == Kind::power) {
+            ln.valid[m] = ln.valid[m] && v > 0.0;
+            ln.y[m] = ln.valid[m] ? std::log(v) : 0.0;
+        } else if (ln.log1m) {
+            ln.y[m] = ln.valid[m] ? std::log(1.0 - v) : 0.0;
+        } else {
+            ln.y[m] = ln.valid[m] ? v : 0.0;
+        }
+    }
+}
+
+void TableField::set_slopes(Line& ln) const {
+    const std::size_t nM = lnM_.size();
+    ln.bridged.assign(nM, 0);
+    for (std::size_t m = 1; m + 1 < nM; ++m)
+        ln.bridged[m] = !ln.valid[m] && ln.valid[m - 1] && ln.valid[m + 1];
+    std::size_t a = 0;
+    while (a < nM) {
+        if (!ln.valid[a]) {
+            ++a;
+            continue;
+        }
+        std::vector<std::size_t> idx{a};
+        std::size_t b = a;
+        while (b + 1 < nM && (ln.valid[b + 1] || ln.bridged[b + 1])) {
+            ++b;
+            if (ln.valid[b]) idx.push_back(b);
+        }
+        if (idx.size() >= 2) {
+            std::vector<double> x, y, d(idx.size());
+            for (std::size_t i : idx) {
+                x.push_back(lnM_[i]);
+                y.push_back(ln.y[i]);
+            }
+            pchip_slopes(x, y, d);
+            for (std::size_t k = 0; k < idx.size(); ++k)
+                ln.slope[idx[k]] = d[k];
+        }
+        a = b + 1;
+    }
+}
+
+void TableField::set_tails(Line& ln) const {
+    const std::size_t nM = lnM_.size();
+    auto tail = [&](std::size_t i0, std::size_t i1, double& ta, double& tb) {
+        if (nM < 2 || !ln.valid[i0] || !ln.valid[i1]) return false;
+        double y0 = ln.y[i0], y1 = ln.y[i1];
+        if (kind_ == Kind::approach && !ln.log1m) {
+            if (!(y0 < 1.0 && y1 < 1.0)) return false;
+            y0 = std::log(1.0 - y0);
+            y1 = std::log(1.0 - y1);
+        }
+        tb = (y1 - y0) / (lnM_[i1] - lnM_[i0]);
+        ta = y1 - tb * lnM_[i1];
+        return std::isfinite(ta) && std::isfinite(tb);
+    };
+    ln.first = 0;
+    while (ln.first + 1 < nM && !ln.valid[ln.first])
+        ++ln.first;
+    ln.last = nM - 1;
+    while (ln.last > 0 && !ln.valid[ln.last])
+        --ln.last;
+    if (nM >= 2 && ln.last > ln.first) {
+        const std::size_t a = ln.first, b = ln.last;
+        ln.upper_ok = tail(b - 1, b, ln.upper_a, ln.upper_b);
+        ln.lower_ok = tail(a + 1, a, ln.lower_a, ln.lower_b);
+        // Matching end slopes make the join C1.
+        const bool linear_y = kind_ == Kind::approach && !ln.log1m;
+        if (ln.upper_ok) ln.slope[b] = linear_y ? -ln.upper_b * (1.0 - ln.y[b]) : ln.upper_b;
+        if (ln.lower_ok) ln.slope[a] = linear_y ? -ln.lower_b * (1.0 - ln.y[a]) : ln.lower_b;
     }
 }
 
@@ -282,19 +292,13 @@ TableSample TableField::evaluate_impl(double M, double L, double kappa, bool* ok
             dacc += w * v.dlnM;
         }
     }
-    if (kind_ == Kind::power) {
-        out.value = std::exp(acc);
-        out.dlnM = dacc * out.value;
-    } else if (all_log1m) {
-        const double pm = std::exp(acc);
-        out.value = 1.0 - pm;
-        out.dlnM = -dacc * pm;
-    } else {
-        out.value = acc;
-        out.dlnM = dacc;
-    }
+    LineSample combined; // back from the space the lines were combined in
+    combined.y = acc;
+    combined.dy = dacc;
+    combined.log = kind_ == Kind::power || all_log1m;
+    combined.flags = out.flags;
     if (ok_out) *ok_out = true;
-    return out;
+    return to_value(combined);
 }
 
 TableSample TableField::evaluate_partial(double M, double Lc, double lnk, bool* ok_out) const {

@@ -1,5 +1,5 @@
 #pragma once
-/// Smooth interpolation of EHL table fields in (ln M, L, ln kappa) (issue 5, item 6):
+/// Smooth interpolation of EHL table fields in (ln M, L, ln kappa):
 /// monotone-preserving PCHIP along ln M (C1), C1 cubic Hermite with three-point slopes along L and
 /// ln kappa (linear in the data, so d/d ln M is exact). Along M, Delta_inf is interpolated as
 /// ln(1 - Delta_inf) (exactly linear in ln M for the paper's form 1 - p M^q) wherever the line has
@@ -49,7 +49,6 @@ public:
                Kind kind, std::string name, TableRangePolicy policy = {});
 
     TableSample evaluate(double M, double L, double kappa) const;
-    const std::string& name() const { return name_; }
     /// True if every case of the stencil of (M, L, kappa) is valid (no throw).
     bool covers(double M, double L, double kappa) const;
 
@@ -72,6 +71,13 @@ private:
         bool log = false;
         unsigned flags = 0;
     };
+    /// Line (ik, iL): validity of the cases and the values in the space the line is interpolated in.
+    void set_values(Line& line, const EhlTable& t, const std::vector<double>& values,
+                    const std::vector<std::int32_t>& status, std::size_t ik, std::size_t iL) const;
+    /// PCHIP slopes on each run of valid nodes; a single invalid node inside a run is bridged.
+    void set_slopes(Line& line) const;
+    /// Power-law tails from the two end nodes, joined C1 (the end slopes are set to match).
+    void set_tails(Line& line) const;
     LineSample line_value(const Line& line, double lnM, bool& ok) const;
     /// The field value and d/d ln M of a line sample.
     TableSample to_value(const LineSample& s) const;
@@ -83,7 +89,6 @@ private:
     TableRangePolicy policy_;
     std::vector<double> lnM_, L_, lnk_;
     std::vector<Line> lines_; ///< index ik * nL + iL
-    double M_min_ = 0, M_max_ = 0;
 };
 
 } // namespace common

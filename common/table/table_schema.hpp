@@ -1,7 +1,7 @@
 #pragma once
-/// Schema of the EHL contact tables written by `ehl_tables sweep` and read by the table contact law
-/// (issue 5): one definition of dataset paths, attribute names, units and status codes, shared by the
-/// writer and the reader. Arrays are row-major with dimensions (kappa, L, M): M varies fastest.
+/// Schema of the EHL contact tables written by `ehl_tables sweep` and read by the table contact law:
+/// one definition of dataset paths, attribute names, units and status codes, shared by the writer and the
+/// reader. Arrays are row-major with dimensions (kappa, L, M): M varies fastest.
 
 #include <cstddef>
 #include <cstdint>
@@ -34,7 +34,7 @@ inline constexpr const char* status = "/stiffness/status";       ///< CaseStatus
 inline constexpr const char* residual = "/stiffness/residual";   ///< final Reynolds residual [-]
 inline constexpr const char* wall_s = "/stiffness/wall_s";       ///< wall time of the case [s]
 
-// Transient (damping) results, dims (kappa, L, M), written by the transient issue.
+// Transient (damping) results, dims (kappa, L, M), written by the damping jobs of the sweep.
 inline constexpr const char* damping_C = "/damping/C";           ///< dimensionless damping C (eq 9) [-]
 inline constexpr const char* damping_status = "/damping/status"; ///< CaseStatus code (int32)
 inline constexpr const char* damping_numerical =

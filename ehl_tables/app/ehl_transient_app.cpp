@@ -1,14 +1,14 @@
 #include "ehl_tables/app/ehl_transient_app.hpp"
 
-#include "common/physics/ehl_fits.hpp"
 #include "common/core/error.hpp"
+#include "common/core/version.hpp"
 #include "common/io/hdf5_file.hpp"
 #include "common/io/output.hpp"
+#include "common/physics/ehl_fits.hpp"
 #include "common/table/table_schema.hpp"
-#include "common/core/version.hpp"
 #include "ehl_tables/app/contact_cli_options.hpp"
-#include "ehl_tables/transient/damping_fit.hpp"
 #include "ehl_tables/app/json_attributes.hpp"
+#include "ehl_tables/transient/damping_fit.hpp"
 #include "ehl_tables/transient/transient_solver.hpp"
 
 #include <chrono>
@@ -44,8 +44,10 @@ TransientCommand::TransientCommand(CLI::App& app) : s_(std::make_unique<State>()
     p.steady.grid = 129;
     auto* c = app.add_subcommand(
         "transient",
-        "transient EHL run with the ball's equation of motion (eq 4), released by a lift or an initial "
-        "velocity, and the least-squares damping C of the spring-damper model (eqs 8, 10) (issue 6)");
+        "transient EHL run of one contact at (M, L, kappa) with the ball's equation of motion (eq 4), "
+        "released by a lift or an initial velocity, and the least-squares damping C of the spring-damper "
+        "model (eqs 8, 10) fitted to its motion; prints C with the run statistics (text or --json) and "
+        "writes the time histories to HDF5 (--out)");
     s.cmd = c;
     c->add_option("--M", p.steady.M, "Moes load parameter M [-]")->capture_default_str();
     c->add_option("--L", p.steady.L, "Moes lubricant parameter L [-]")->capture_default_str();
@@ -84,6 +86,8 @@ TransientCommand::TransientCommand(CLI::App& app) : s_(std::make_unique<State>()
     c->add_option("--out", s.out,
                   "write histories, fit, spring, snapshots and inputs (attributes) to this HDF5 file");
     c->add_flag("--json", s.json, "print one JSON object on stdout");
+    c->footer("Exit code: 0 converged and fitted, 2 not converged or fit failed (the results are still "
+              "written), 1 invalid input or error.");
 }
 
 TransientCommand::~TransientCommand() = default;
@@ -106,17 +110,9 @@ nlohmann::json run_json(const DampingRun& r) {
             {"cpu_s", r.cpu_s}};
 }
 
-nlohmann::json summary_json(const TransientProblem& p, const DampingRunResult& r, const DampingEstimate* est,
-                            bool quasi_static, double wall_s) {
-    const TransientResult& t = r.transient;
-    const DampingFit& f = r.fit;
-    namespace tb = common::table;
-    // with an error estimate, "converged" also needs the estimate runs (a flagged C is converged)
-    const bool est_ok = !est || est->status == static_cast<std::int32_t>(tb::CaseStatus::converged) ||
-                        est->status == static_cast<std::int32_t>(tb::CaseStatus::flagged);
-    const bool base_ok = r.summary.ok && t.converged;
-    const bool ok = base_ok && est_ok;
-    nlohmann::json j;
+/// The inputs of the run into j.
+void add_inputs(nlohmann::json& j, const TransientProblem& p, const EhlTransientResult& t,
+                bool quasi_static) {
     j["command"] = "transient";
     j["version"] = common::program_version();
     j["commit"] = common::git_commit();
@@ -137,6 +133,12 @@ nlohmann::json summary_json(const TransientProblem& p, const DampingRunResult& r
     j["z"] = p.steady.z;
     j["p0"] = p.steady.p0;
     j["domain"] = {{"x_in", t.domain.x_in}, {"x_out", t.domain.x_out}, {"y_half", t.domain.y_half}};
+}
+
+/// The release, the fitted spring-damper model and its spring, and eq 11 where it applies, into j.
+void add_fit(nlohmann::json& j, const TransientProblem& p, const DampingRunResult& r) {
+    const EhlTransientResult& t = r.transient;
+    const DampingFit& f = r.fit;
     j["delta_inf"] = t.delta_inf;
     j["delta0"] = t.delta0;
     j["force0"] = t.force0;
@@ -156,10 +158,10 @@ nlohmann::json summary_json(const TransientProblem& p, const DampingRunResult& r
     if (p.steady.kappa == 1.0 && p.steady.L <= common::fit_domain.L_max &&
         p.steady.M >= common::fit_domain.M_min && p.steady.M <= common::fit_domain.M_max)
         j["C_eq11"] = common::damping_fit(p.steady.M, p.steady.L).value;
-    j["converged"] = ok;
-    j["reason"] = ok        ? std::string()
-                  : base_ok ? "error estimate: " + est->reason
-                            : (t.converged ? r.summary.reason : t.reason);
+}
+
+/// Step counts and times of the run, and the scheme's own damping of film modulations, into j.
+void add_run_statistics(nlohmann::json& j, const EhlTransientResult& t, const DampingFit& f) {
     j["steps"] = t.steps;
     j["unconverged_steps"] = t.unconverged_steps;
     j["relax_fallbacks"] = t.relax_fallbacks;
@@ -174,25 +176,45 @@ nlohmann::json summary_json(const TransientProblem& p, const DampingRunResult& r
     if (t.dx > 0.0 && f.period > 0.0) // scheme's own damping of film modulations at this dX, dT and frequency
         j["advection_amplitude_ratio"] =
             advection_amplitude_ratio(t.dx, t.dt, 2.0 * std::numbers::pi / f.period, 2.0);
-    if (est) {
-        j["numerical_error"] = est->numerical_error;
-        j["time_part"] = est->time_part;
-        j["space_part"] = est->space_part;
-        j["C_extrapolated"] = est->C_extrapolated;
-        j["status"] = common::table::to_string(static_cast<common::table::CaseStatus>(est->status));
-        j["status_code"] = est->status;
-        j["status_reason"] = est->reason;
-        j["runs"] = {run_json(est->base), run_json(est->fine_time), run_json(est->space_run)};
-        j["cpu_s"] = est->cpu_s;
-    } else {
-        j["cpu_s"] = r.summary.cpu_s;
-    }
+}
+
+/// The numerical-error estimate of C and its three runs into j.
+void add_estimate(nlohmann::json& j, const DampingEstimate& est) {
+    j["numerical_error"] = est.numerical_error;
+    j["time_part"] = est.time_part;
+    j["space_part"] = est.space_part;
+    j["C_extrapolated"] = est.C_extrapolated;
+    j["status"] = common::table::to_string(static_cast<common::table::CaseStatus>(est.status));
+    j["status_code"] = est.status;
+    j["status_reason"] = est.reason;
+    j["runs"] = {run_json(est.base), run_json(est.fine_time), run_json(est.space_run)};
+}
+
+nlohmann::json summary_json(const TransientProblem& p, const DampingRunResult& r, const DampingEstimate* est,
+                            bool quasi_static, double wall_s) {
+    const EhlTransientResult& t = r.transient;
+    namespace tb = common::table;
+    // with an error estimate, "converged" also needs the estimate runs (a flagged C is converged)
+    const bool est_ok = !est || est->status == static_cast<std::int32_t>(tb::CaseStatus::converged) ||
+                        est->status == static_cast<std::int32_t>(tb::CaseStatus::flagged);
+    const bool base_ok = r.summary.ok && t.converged;
+    const bool ok = base_ok && est_ok;
+    nlohmann::json j;
+    add_inputs(j, p, t, quasi_static);
+    add_fit(j, p, r);
+    j["converged"] = ok;
+    j["reason"] = ok        ? std::string()
+                  : base_ok ? "error estimate: " + est->reason
+                            : (t.converged ? r.summary.reason : t.reason);
+    add_run_statistics(j, t, r.fit);
+    if (est) add_estimate(j, *est);
+    j["cpu_s"] = est ? est->cpu_s : r.summary.cpu_s;
     j["wall_s"] = wall_s;
     return j;
 }
 
 void write_h5(const std::string& target, const nlohmann::json& summary, const DampingRunResult& r) {
-    const TransientResult& t = r.transient;
+    const EhlTransientResult& t = r.transient;
     const TransientHistory& h = t.history;
     common::TemporaryFile tmp(target);
     {
@@ -290,7 +312,7 @@ int TransientCommand::run() {
     if (s.json) {
         std::cout << j.dump(2) << "\n";
     } else {
-        const TransientResult& t = base.transient;
+        const EhlTransientResult& t = base.transient;
         std::printf(
             "ehl_tables transient: M = %g, L = %g, kappa = %g, Omega = %g, grid %d^2, dT = %.6g (dX = %.6g), "
             "%s%s release: lift %g, velocity %g, T_end %g\n",

@@ -1,5 +1,5 @@
 #pragma once
-/// `ehl_tables transient` (issue 6): one transient EHL run with the ball's equation of motion (eq 4),
+/// `ehl_tables transient`: one transient EHL run with the ball's equation of motion (eq 4),
 /// released by a lift or an initial velocity, the self-consistent spring-damper fit (eqs 8, 10) and
 /// optionally the numerical-error estimate of C (two grids, two time steps). Reports as text, one JSON
 /// object (--json) and/or an HDF5 file (--out run.h5) with the time histories, the fitted model, the

@@ -1,9 +1,9 @@
 #include "ehl_tables/app/impedance_app.hpp"
 
 #include "common/core/error.hpp"
-#include "common/physics/lubricant.hpp"
-#include "common/io/output.hpp"
 #include "common/core/version.hpp"
+#include "common/io/output.hpp"
+#include "common/physics/lubricant.hpp"
 #include "ehl_tables/app/contact_cli_options.hpp"
 #include "ehl_tables/impedance/contact_impedance.hpp"
 
@@ -39,9 +39,10 @@ ImpedanceCommand::ImpedanceCommand(CLI::App& app) : s_(std::make_unique<State>()
     p.lift = 0.0;
     auto* c = app.add_subcommand(
         "impedance",
-        "dynamic stiffness k(w) and damping C(w) of one contact by forced oscillation: Delta(T) = Delta_inf "
-        "+ A sin(w T) prescribed, the contact force's first harmonic = A (k sin + w C cos) (eq 8 "
-        "convention, Hertzian units)");
+        "dynamic stiffness k(w) and damping C(w) of one contact at (M, L, kappa) by forced oscillation at "
+        "each frequency of --w: Delta(T) = Delta_inf + A sin(w T) prescribed, the contact force's first "
+        "harmonic = A (k sin + w C cos) (eq 8 convention, Hertzian units); prints a table (text or --json) "
+        "and writes it as CSV (--out)");
     s.cmd = c;
     c->add_option("--M", p.steady.M, "Moes load parameter M [-]")->capture_default_str();
     c->add_option("--L", p.steady.L, "Moes lubricant parameter L [-]")->capture_default_str();

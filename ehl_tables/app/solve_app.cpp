@@ -1,16 +1,13 @@
 #include "ehl_tables/app/solve_app.hpp"
 
-#include "common/io/config.hpp"
 #include "common/core/error.hpp"
+#include "common/core/version.hpp"
+#include "common/io/config.hpp"
 #include "common/io/hdf5_file.hpp"
 #include "common/io/output.hpp"
-#include "common/core/version.hpp"
 #include "ehl_tables/app/contact_cli_options.hpp"
-#include "ehl_tables/app/impedance_app.hpp"
 #include "ehl_tables/app/json_attributes.hpp"
 #include "ehl_tables/steady/steady_solver.hpp"
-#include "ehl_tables/app/table_app.hpp"
-#include "ehl_tables/app/ehl_transient_app.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -32,6 +29,7 @@ struct SolveInputs {
     std::vector<std::string> overrides;
     std::string out;
     bool json = false;
+    CLI::App* cmd = nullptr; ///< the `solve` subcommand
 };
 
 common::ConfigSchema solve_schema() {
@@ -132,32 +130,35 @@ void write_h5(const std::string& target, const SolveInputs& in, const SteadySolu
     tmp.commit();
 }
 
-int run_solve(SolveInputs& in, CLI::App* sub) {
+/// Takes the inputs of --config / --set into `in`, except those given as command-line flags (they win).
+void apply_config(SolveInputs& in) {
     SteadyProblem& p = in.problem;
-    if (!in.config.empty() || !in.overrides.empty()) {
-        const auto schema = solve_schema();
-        const common::Config cfg = in.config.empty()
-                                       ? common::parse_config_string(schema, "", "--set", in.overrides)
-                                       : common::parse_config_file(schema, in.config, in.overrides);
-        // command-line flags given explicitly win over the config file
-        auto use = [&](const char* flag) { return sub->count(flag) == 0; };
-        if (use("--M")) p.M = cfg.real("M");
-        if (use("--L")) p.L = cfg.real("L");
-        if (use("--kappa")) p.kappa = cfg.real("kappa");
-        if (use("--grid")) p.grid = static_cast<int>(cfg.integer("grid"));
-        if (use("--viscosity")) in.viscosity = cfg.string("viscosity");
-        if (use("--density")) in.density = cfg.string("density");
-        if (use("--alpha-ref")) p.alpha_ref = cfg.real("alpha_ref");
-        if (use("--z")) p.z = cfg.real("z");
-        if (use("--p0")) p.p0 = cfg.real("p0");
-        if (use("--x-in")) in.x_in = cfg.real("domain.x_in");
-        if (use("--x-out")) in.x_out = cfg.real("domain.x_out");
-        if (use("--y-half")) in.y_half = cfg.real("domain.y_half");
-        if (use("--max-cycles")) p.max_cycles = static_cast<int>(cfg.integer("solver.max_cycles"));
-        if (use("--tol-residual")) p.tol_residual = cfg.real("solver.tol_residual");
-        if (use("--tol-force")) p.tol_force = cfg.real("solver.tol_force");
-        if (use("--tol-delta")) p.tol_delta = cfg.real("solver.tol_delta");
-    }
+    const auto schema = solve_schema();
+    const common::Config cfg = in.config.empty()
+                                   ? common::parse_config_string(schema, "", "--set", in.overrides)
+                                   : common::parse_config_file(schema, in.config, in.overrides);
+    auto use = [&](const char* flag) { return in.cmd->count(flag) == 0; };
+    if (use("--M")) p.M = cfg.real("M");
+    if (use("--L")) p.L = cfg.real("L");
+    if (use("--kappa")) p.kappa = cfg.real("kappa");
+    if (use("--grid")) p.grid = static_cast<int>(cfg.integer("grid"));
+    if (use("--viscosity")) in.viscosity = cfg.string("viscosity");
+    if (use("--density")) in.density = cfg.string("density");
+    if (use("--alpha-ref")) p.alpha_ref = cfg.real("alpha_ref");
+    if (use("--z")) p.z = cfg.real("z");
+    if (use("--p0")) p.p0 = cfg.real("p0");
+    if (use("--x-in")) in.x_in = cfg.real("domain.x_in");
+    if (use("--x-out")) in.x_out = cfg.real("domain.x_out");
+    if (use("--y-half")) in.y_half = cfg.real("domain.y_half");
+    if (use("--max-cycles")) p.max_cycles = static_cast<int>(cfg.integer("solver.max_cycles"));
+    if (use("--tol-residual")) p.tol_residual = cfg.real("solver.tol_residual");
+    if (use("--tol-force")) p.tol_force = cfg.real("solver.tol_force");
+    if (use("--tol-delta")) p.tol_delta = cfg.real("solver.tol_delta");
+}
+
+int run_solve(SolveInputs& in) {
+    SteadyProblem& p = in.problem;
+    if (!in.config.empty() || !in.overrides.empty()) apply_config(in);
     apply_contact_options(ContactCliOptions{in.viscosity, in.density, in.x_in, in.x_out, in.y_half}, p);
     validate(p); // throws common::Error naming the field
     const SteadySolution s = solve_steady(p);
@@ -183,14 +184,16 @@ int run_solve(SolveInputs& in, CLI::App* sub) {
 
 } // namespace
 
-int run_ehl_tables(int argc, char** argv) {
-    CLI::App app{"ehl_tables: steady EHL point-contact solutions in the paper's Hertzian scaling "
-                 "(Wijnant, Wensing, van Nijen 1999)"};
-    app.require_subcommand(1);
-    app.set_version_flag("--version",
-                         std::string(common::program_version()) + " (" + common::git_commit() + ")");
-    SolveInputs in;
-    auto* sub = app.add_subcommand("solve", "solve one steady EHL contact (issue 3)");
+/// The inputs, bound to the subcommand's options.
+struct SolveCommand::State : SolveInputs {};
+
+SolveCommand::SolveCommand(CLI::App& app) : s_(std::make_unique<State>()) {
+    SolveInputs& in = *s_;
+    auto* sub = app.add_subcommand(
+        "solve", "solve one steady EHL contact at (M, L, kappa): pressure P and film H on a square grid by "
+                 "multigrid, in the Hertzian scaling; prints the approach Delta_inf, the central and minimum "
+                 "film and the peak pressure (text or --json) and writes the fields to HDF5 (--out)");
+    in.cmd = sub;
     SteadyProblem& p = in.problem;
     sub->add_option("--config", in.config,
                     "TOML file with the same inputs (keys below; flags given here win over it)")
@@ -237,18 +240,13 @@ int run_ehl_tables(int argc, char** argv) {
         "error.\n\nConfig keys of --config / --set (ranges checked when the file is read: tolerances, "
         "alpha_ref and p0 are bounded there more tightly than as flags):\n" +
         solve_schema().describe());
-    TableCommands tables(app);
-    TransientCommand transient(app);
-    ImpedanceCommand impedance(app);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e);
-    }
-    if (const int rc = tables.run(argc, argv); rc >= 0) return rc;
-    if (const int rc = transient.run(); rc >= 0) return rc;
-    if (const int rc = impedance.run(); rc >= 0) return rc;
-    return run_solve(in, sub);
+}
+
+SolveCommand::~SolveCommand() = default;
+
+int SolveCommand::run() {
+    if (!*s_->cmd) return -1;
+    return run_solve(*s_);
 }
 
 } // namespace ehl

@@ -1,11 +1,24 @@
 #pragma once
-/// The `ehl_tables` command line (issue 3): `ehl_tables solve ...` runs one steady EHL solve and reports
-/// it as text, as one JSON object (--json) and/or as an HDF5 file (--out case.h5).
+/// `ehl_tables solve`: one steady EHL solve at (M, L, kappa), from command-line flags and/or a TOML file
+/// (--config, --set); reports it as text, as one JSON object (--json) and/or as an HDF5 file
+/// (--out case.h5) with the fields P, H on the nodes X, Y and every input as attributes.
+
+#include <CLI/CLI.hpp>
+#include <memory>
 
 namespace ehl {
 
-/// Entry point of the ehl_tables program; returns the process exit code (0 converged, 2 not converged).
-/// Throws common::Error on invalid input.
-int run_ehl_tables(int argc, char** argv);
+/// Registers the `solve` subcommand on `app`; run() executes it when chosen (returns -1 otherwise;
+/// 0 converged, 2 not converged). Throws common::Error on invalid input.
+class SolveCommand {
+public:
+    explicit SolveCommand(CLI::App& app);
+    ~SolveCommand();
+    int run();
+
+private:
+    struct State;
+    std::unique_ptr<State> s_;
+};
 
 } // namespace ehl

@@ -1,5 +1,5 @@
 #pragma once
-/// The table commands of ehl_tables (issue 5): `sweep` (MPI-parallel table generation with resume),
+/// The table commands of ehl_tables: `sweep` (MPI-parallel table generation with resume),
 /// `info` (axes, coverage, failures) and `fit` (Delta_inf = 1 - p M^q per (kappa, L) next to the
 /// paper's corrected fits) and `lookup` (the interpolated values at one point).
 

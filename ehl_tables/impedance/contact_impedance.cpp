@@ -88,7 +88,7 @@ ImpedancePoint measure_impedance(const ImpedanceSettings& st) {
     out.w = st.w;
     out.amplitude = st.amplitude;
     out.t_end = p.t_end;
-    const TransientResult r = run_transient(p);
+    const EhlTransientResult r = run_ehl_transient(p);
     out.delta_inf = r.delta_inf;
     out.steps = r.steps;
     out.cycles_per_step = r.steps > 0 ? static_cast<double>(r.total_cycles) / r.steps : 0.0;

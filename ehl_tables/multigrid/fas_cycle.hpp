@@ -5,8 +5,8 @@
 /// the cavitation boundary; outer secant update of Delta. Shared by the steady solver and (later) the
 /// transient one, which sets the squeeze and load-equation hooks of the finest Level before cycling.
 
-#include "ehl_tables/steady/discretization.hpp"
 #include "ehl_tables/multigrid/relaxation.hpp"
+#include "ehl_tables/steady/discretization.hpp"
 
 #include <memory>
 #include <vector>
@@ -38,7 +38,6 @@ public:
     FasSolver(const CycleParams& p, const Physics& ph, const Grid& fine);
 
     Level& top() { return *lv.back(); }
-    Level& level(int k) { return *lv[k]; }
     int ntop() const { return static_cast<int>(lv.size()) - 1; }
 
     /// H, rho, eps of a level from its P and Delta.

@@ -1,5 +1,5 @@
 #pragma once
-/// Steady EHL point/elliptical contact solver (issue 3): full-approximation-scheme multigrid with a
+/// Steady EHL point/elliptical contact solver: full-approximation-scheme multigrid with a
 /// full-multigrid start, line relaxation (relaxation.hpp), FFT deformation (deformation.hpp), the load
 /// balance closed through the approach Delta, continuation from lighter loads when the direct start fails.
 /// Everything in the paper's Hertzian scaling (X = x/a, Y = y/b, P = p/p_h, H = h/c, Delta = delta/c).
@@ -13,6 +13,8 @@
 #include <vector>
 
 namespace ehl {
+
+struct CycleParams; // fas_cycle.hpp
 
 /// Result code of a solve; the integer values go into the HDF5 tables (never renumber).
 enum class SolveStatus {
@@ -109,11 +111,19 @@ struct SteadySolution {
     int omega_switch_cycle = 0; ///< fast attempt (omega_gs_start): finest-grid cycle at which the
                                 ///< Gauss-Seidel factor fell back to relax.omega_gs, negative when that cycle
                                 ///< was undone; 0: no switch (or another strategy returned) [-]
-    int strategy = 1;    ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 and 5: 1 and 3
-                         ///< heavily damped, 6 continuation in M [-]
-    double M = 0.0;      ///< load parameter of this solution [-]
-    double wall_s = 0.0; ///< wall time [s]
+    int strategy = 1;           ///< 1 fast cycle, 2 damped Gauss-Seidel, 3 robust W-cycle, 4 and 5: 1 and 3
+                                ///< heavily damped, 6 continuation in M [-]
+    double M = 0.0;             ///< load parameter of this solution [-]
+    double wall_s = 0.0;        ///< wall time [s]
 };
+
+/// The problem's dimensionless constants at load parameter M (its lubricant closed by p_h =
+/// alpha_bar(M, L, kappa)/alpha_ref).
+Physics physics_at(const SteadyProblem& p, double M);
+
+/// The FAS cycle settings of a steady solve of `p` whose coarsest grid has `coarse_grid` points per side:
+/// the cycle fields of SteadyProblem, and thick_film when the central film estimate exceeds 30.
+CycleParams cycle_params(const SteadyProblem& p, int coarse_grid);
 
 /// H at X = Y = 0 of a film on grid g (centre row Y = 0; cubic Lagrange interpolation in X) [-].
 double centre_film(const Grid& g, const Field& H);

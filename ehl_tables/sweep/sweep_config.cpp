@@ -17,103 +17,115 @@ std::vector<double> log_spaced(double lo, double hi, int count) {
     return v;
 }
 
+namespace {
+
+void add_axes_keys(common::ConfigSchema& s) {
+    s.real_list("axes.M", std::vector<double>{}, "",
+                "explicit load parameters M (if given, axes.M_min/M_max/M_count must not be)", 0.0, 1e9, true,
+                true);
+    s.real("axes.M_min", 5.0, "", "smallest M of the log-spaced M axis", 0.0, 1e9, true);
+    s.real("axes.M_max", 2e4, "", "largest M of the log-spaced M axis", 0.0, 1e9, true);
+    s.integer("axes.M_count", 31, "number of log-spaced M values", 1, 10000);
+    s.real_list("axes.L", std::nullopt, "", "lubricant parameters L (strictly increasing)", 0.0, 100.0);
+    s.real_list("axes.kappa", std::nullopt, "", "ellipticities kappa = a/b (strictly increasing)", 0.03, 1.0);
+}
+
+void add_solver_keys(common::ConfigSchema& s) {
+    const SteadyProblem d;
+    s.integer("solver.grid", d.grid, "points per side of the finest grid (2^k + 1)", 17, 4097);
+    s.string("solver.viscosity", "roelands", "viscosity-pressure law", {"roelands", "barus"});
+    s.string("solver.density", "dowson-higginson", "density-pressure law",
+             {"dowson-higginson", "incompressible"});
+    s.real("solver.alpha_ref", 1e-8, "1/Pa", "closure p_h = alpha_bar/alpha_ref of Roelands/Dowson-Higginson",
+           0.0, 1e-6, true);
+    s.real("solver.z", common::roelands_z_default, "", "Roelands index z", 0.0, 2.0, true);
+    s.real("solver.p0", common::roelands_p0_default, "Pa", "Roelands reference pressure p0", 0.0, 1e12, true);
+    s.integer("solver.fine_grid", 0,
+              "finer grid (2^k + 1) for the high-load cases M >= solver.fine_grid_M, whose thin films need "
+              "it (0: solver.grid everywhere)",
+              0, 4097);
+    s.real("solver.fine_grid_M", 1000.0, "", "load parameter from which solver.fine_grid is used", 0.0, 1e9,
+           true);
+    s.integer("solver.max_cycles", d.max_cycles, "multigrid cycles on the finest grid", 1, 100000);
+    s.real("solver.tol_residual", d.tol_residual, "", "mean |Reynolds residual| tolerance", 0.0, 1.0, true);
+    s.real("solver.tol_force", d.tol_force, "", "force-balance tolerance |1 - 3/(2 pi) int P|", 0.0, 1.0,
+           true);
+    s.real("solver.tol_delta", d.tol_delta, "", "Delta change per cycle tolerance", 0.0, 1.0, true);
+    s.boolean("solver.continuation", d.continuation,
+              "solver retries from lighter loads when a direct start fails");
+}
+
+void add_damping_keys(common::ConfigSchema& s) {
+    const DampingSweep dd;
+    s.boolean("damping.enabled", false, "compute the damping section /damping/* from transient runs");
+    s.real("damping.omega", dd.omega, "", "dimensionless frequency Omega of the transient runs (eq 5)", 0.0,
+           1e4, true);
+    s.real_list("damping.kappa", std::vector<double>{1.0}, "",
+                "ellipticities where damping is computed (each must be on axes.kappa)", 0.03, 1.0);
+    s.real("damping.M_min", dd.M_min, "", "smallest M of the damping jobs", 0.0, 1e9);
+    s.real("damping.M_max", dd.M_max, "", "largest M of the damping jobs", 0.0, 1e9, true);
+    s.real("damping.L_max", dd.L_max, "", "largest L of the damping jobs", 0.0, 100.0);
+    s.real_list("damping.L_min", std::vector<double>{0.0}, "",
+                "smallest L of the damping jobs: one value for every damping.kappa, or one per kappa", 0.0,
+                100.0);
+    s.integer(
+        "damping.grid", 0,
+        "grid of the base transient run (0 = the case's stiffness grid: solver.grid, or solver.fine_grid "
+        "for M >= solver.fine_grid_M)",
+        0, 4097);
+    s.integer("damping.coarse_grid", 0, "grid of the spatial error estimate (0 = (grid + 1)/2)", 0, 4097);
+    s.real("damping.dt", 0.0, "", "time step dT (0 = mesh size dX of the base grid)", 0.0, 10.0);
+    s.real("damping.dt_ratio", dd.dt_ratio, "", "time step of the temporal error estimate = dt_ratio * dt",
+           0.05, 0.95);
+    s.real("damping.lift", dd.lift, "", "release: ball held at Delta_inf - lift, then let go", 0.0, 0.5,
+           true);
+    s.real("damping.t_end", dd.t_end, "", "end time T of each transient run (the fit window)", 0.0, 1e4,
+           true);
+    s.real("damping.flag_fraction", dd.flag_fraction, "",
+           "status flagged when |numerical part| > flag_fraction * C", 0.0, 10.0);
+    s.boolean(
+        "damping.estimate_error", true,
+        "estimate the numerical part of C from a second time step and a coarser grid (3 runs per value)");
+    s.boolean("damping.refine_estimate", true,
+              "where the coarse-grid run fails (film not resolved at high M), estimate the spatial part on "
+              "the refined grid 2 grid - 1 instead");
+    s.integer("damping.spring_points", dd.spring_points,
+              "steady solves of the self-consistent spring per grid", 2, 20);
+}
+
+void add_impedance_keys(common::ConfigSchema& s) {
+    const ImpedanceSweep di;
+    s.boolean("impedance.enabled", false,
+              "compute the impedance section /impedance/* (dynamic stiffness k(w) and damping C(w)) "
+              "from forced oscillations");
+    s.real_list("impedance.w", std::vector<double>{0.5, 1.0, 2.0}, "",
+                "angular frequencies w > 0 of the forced runs, strictly increasing (unit T = 2a/u_s; "
+                "the steady limit w = 0 is always added)",
+                0.01, 100.0);
+    s.real_list("impedance.kappa", std::vector<double>{1.0}, "",
+                "ellipticities with impedance jobs (each must be on axes.kappa)", 0.03, 1.0);
+    s.real("impedance.M_min", di.M_min, "", "smallest M of the impedance jobs", 0.0, 1e9);
+    s.real("impedance.M_max", di.M_max, "", "largest M of the impedance jobs", 0.0, 1e9, true);
+    s.real("impedance.L_min", di.L_min, "", "smallest L of the impedance jobs", 0.0, 100.0);
+    s.real("impedance.L_max", di.L_max, "", "largest L of the impedance jobs", 0.0, 100.0);
+    s.integer("impedance.grid", 0, "grid of the forced runs (0 = solver.grid)", 0, 4097);
+    s.real("impedance.amplitude", di.amplitude, "", "amplitude A of the forced approach", 0.0, 0.2, true);
+    s.integer("impedance.fit_periods", di.fit_periods, "whole periods in the harmonic fit window", 1, 100);
+}
+
+} // namespace
+
 const common::ConfigSchema& sweep_schema() {
     static const common::ConfigSchema schema = [] {
         common::ConfigSchema s;
-        const SteadyProblem d;
-        s.real_list("axes.M", std::vector<double>{}, "",
-                    "explicit load parameters M (if given, axes.M_min/M_max/M_count must not be)", 0.0, 1e9,
-                    true, true);
-        s.real("axes.M_min", 5.0, "", "smallest M of the log-spaced M axis", 0.0, 1e9, true);
-        s.real("axes.M_max", 2e4, "", "largest M of the log-spaced M axis", 0.0, 1e9, true);
-        s.integer("axes.M_count", 31, "number of log-spaced M values", 1, 10000);
-        s.real_list("axes.L", std::nullopt, "", "lubricant parameters L (strictly increasing)", 0.0, 100.0);
-        s.real_list("axes.kappa", std::nullopt, "", "ellipticities kappa = a/b (strictly increasing)", 0.03,
-                    1.0);
-        s.integer("solver.grid", d.grid, "points per side of the finest grid (2^k + 1)", 17, 4097);
-        s.string("solver.viscosity", "roelands", "viscosity-pressure law", {"roelands", "barus"});
-        s.string("solver.density", "dowson-higginson", "density-pressure law",
-                 {"dowson-higginson", "incompressible"});
-        s.real("solver.alpha_ref", 1e-8, "1/Pa",
-               "closure p_h = alpha_bar/alpha_ref of Roelands/Dowson-Higginson", 0.0, 1e-6, true);
-        s.real("solver.z", common::roelands_z_default, "", "Roelands index z", 0.0, 2.0, true);
-        s.real("solver.p0", common::roelands_p0_default, "Pa", "Roelands reference pressure p0", 0.0, 1e12,
-               true);
-        s.integer(
-            "solver.fine_grid", 0,
-            "finer grid (2^k + 1) for the high-load cases M >= solver.fine_grid_M, whose thin films need "
-            "it (0: solver.grid everywhere)",
-            0, 4097);
-        s.real("solver.fine_grid_M", 1000.0, "", "load parameter from which solver.fine_grid is used", 0.0,
-               1e9, true);
-        s.integer("solver.max_cycles", d.max_cycles, "multigrid cycles on the finest grid", 1, 100000);
-        s.real("solver.tol_residual", d.tol_residual, "", "mean |Reynolds residual| tolerance", 0.0, 1.0,
-               true);
-        s.real("solver.tol_force", d.tol_force, "", "force-balance tolerance |1 - 3/(2 pi) int P|", 0.0, 1.0,
-               true);
-        s.real("solver.tol_delta", d.tol_delta, "", "Delta change per cycle tolerance", 0.0, 1.0, true);
-        s.boolean("solver.continuation", d.continuation,
-                  "solver retries from lighter loads when a direct start fails");
+        add_axes_keys(s);
+        add_solver_keys(s);
         s.boolean("sweep.retry", true,
                   "retry a failed case once, starting from its converged neighbour in M");
         // [damping] and then [impedance] must stay the last sections (to_toml order): each is cut from the
         // fingerprint when disabled
-        const DampingSweep dd;
-        s.boolean("damping.enabled", false,
-                  "compute the damping section /damping/* from transient runs (issue 6)");
-        s.real("damping.omega", dd.omega, "", "dimensionless frequency Omega of the transient runs (eq 5)",
-               0.0, 1e4, true);
-        s.real_list("damping.kappa", std::vector<double>{1.0}, "",
-                    "ellipticities where damping is computed (each must be on axes.kappa)", 0.03, 1.0);
-        s.real("damping.M_min", dd.M_min, "", "smallest M of the damping jobs", 0.0, 1e9);
-        s.real("damping.M_max", dd.M_max, "", "largest M of the damping jobs", 0.0, 1e9, true);
-        s.real("damping.L_max", dd.L_max, "", "largest L of the damping jobs", 0.0, 100.0);
-        s.real_list("damping.L_min", std::vector<double>{0.0}, "",
-                    "smallest L of the damping jobs: one value for every damping.kappa, or one per kappa",
-                    0.0, 100.0);
-        s.integer(
-            "damping.grid", 0,
-            "grid of the base transient run (0 = the case's stiffness grid: solver.grid, or solver.fine_grid "
-            "for M >= solver.fine_grid_M)",
-            0, 4097);
-        s.integer("damping.coarse_grid", 0, "grid of the spatial error estimate (0 = (grid + 1)/2)", 0, 4097);
-        s.real("damping.dt", 0.0, "", "time step dT (0 = mesh size dX of the base grid)", 0.0, 10.0);
-        s.real("damping.dt_ratio", dd.dt_ratio, "",
-               "time step of the temporal error estimate = dt_ratio * dt", 0.05, 0.95);
-        s.real("damping.lift", dd.lift, "", "release: ball held at Delta_inf - lift, then let go", 0.0, 0.5,
-               true);
-        s.real("damping.t_end", dd.t_end, "", "end time T of each transient run (the fit window)", 0.0, 1e4,
-               true);
-        s.real("damping.flag_fraction", dd.flag_fraction, "",
-               "status flagged when |numerical part| > flag_fraction * C", 0.0, 10.0);
-        s.boolean(
-            "damping.estimate_error", true,
-            "estimate the numerical part of C from a second time step and a coarser grid (3 runs per value)");
-        s.boolean(
-            "damping.refine_estimate", true,
-            "where the coarse-grid run fails (film not resolved at high M), estimate the spatial part on "
-            "the refined grid 2 grid - 1 instead");
-        s.integer("damping.spring_points", dd.spring_points,
-                  "steady solves of the self-consistent spring per grid", 2, 20);
-        // [impedance] follows [damping]; both are cut from the fingerprint when disabled
-        const ImpedanceSweep di;
-        s.boolean("impedance.enabled", false,
-                  "compute the impedance section /impedance/* (dynamic stiffness k(w) and damping C(w)) "
-                  "from forced oscillations");
-        s.real_list("impedance.w", std::vector<double>{0.5, 1.0, 2.0}, "",
-                    "angular frequencies w > 0 of the forced runs, strictly increasing (unit T = 2a/u_s; "
-                    "the steady limit w = 0 is always added)",
-                    0.01, 100.0);
-        s.real_list("impedance.kappa", std::vector<double>{1.0}, "",
-                    "ellipticities with impedance jobs (each must be on axes.kappa)", 0.03, 1.0);
-        s.real("impedance.M_min", di.M_min, "", "smallest M of the impedance jobs", 0.0, 1e9);
-        s.real("impedance.M_max", di.M_max, "", "largest M of the impedance jobs", 0.0, 1e9, true);
-        s.real("impedance.L_min", di.L_min, "", "smallest L of the impedance jobs", 0.0, 100.0);
-        s.real("impedance.L_max", di.L_max, "", "largest L of the impedance jobs", 0.0, 100.0);
-        s.integer("impedance.grid", 0, "grid of the forced runs (0 = solver.grid)", 0, 4097);
-        s.real("impedance.amplitude", di.amplitude, "", "amplitude A of the forced approach", 0.0, 0.2, true);
-        s.integer("impedance.fit_periods", di.fit_periods, "whole periods in the harmonic fit window", 1,
-                  100);
+        add_damping_keys(s);
+        add_impedance_keys(s);
         return s;
     }();
     return schema;
@@ -134,9 +146,8 @@ std::size_t kappa_index(const common::Config& cfg, const std::string& key, const
     cfg.fail(key, "value " + common::format_value(k) + " is not on axes.kappa");
 }
 
-SweepConfig build(const common::Config& cfg, const std::string& source) {
-    SweepConfig s;
-    s.source = source;
+/// The M, L and kappa axes.
+void build_axes(const common::Config& cfg, SweepConfig& s) {
     const auto& list = cfg.real_list("axes.M");
     if (!list.empty()) {
         for (const char* k : {"axes.M_min", "axes.M_max", "axes.M_count"})
@@ -153,6 +164,10 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
     check_increasing(cfg, "axes.M", s.M);
     check_increasing(cfg, "axes.L", s.L);
     check_increasing(cfg, "axes.kappa", s.kappa);
+}
+
+/// The solver template of every case, the grid rule and the retry option.
+void build_solver(const common::Config& cfg, SweepConfig& s) {
     SteadyProblem& p = s.solver;
     p.grid = static_cast<int>(cfg.integer("solver.grid"));
     {
@@ -178,6 +193,10 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
     p.tol_delta = cfg.real("solver.tol_delta");
     p.continuation = cfg.boolean("solver.continuation");
     s.retry = cfg.boolean("sweep.retry");
+}
+
+/// The [damping] section and, when enabled, its jobs (needs the axes and the solver).
+void build_damping(const common::Config& cfg, SweepConfig& s) {
     DampingSweep& d = s.damping;
     d.enabled = cfg.boolean("damping.enabled");
     d.omega = cfg.real("damping.omega");
@@ -196,32 +215,35 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
     d.estimate_error = cfg.boolean("damping.estimate_error");
     d.refine_estimate = cfg.boolean("damping.refine_estimate");
     d.spring_points = static_cast<int>(cfg.integer("damping.spring_points"));
-    if (d.enabled) {
-        const int g = d.grid > 0 ? d.grid : p.grid;
-        if (!is_multigrid_size(g)) cfg.fail("damping.grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
-        const int gc = d.coarse_grid > 0 ? d.coarse_grid : (g + 1) / 2;
-        if (d.estimate_error && (!is_multigrid_size(gc) || gc >= g))
-            cfg.fail("damping.coarse_grid",
-                     "must be 0 or 2^k + 1 below the damping grid " + std::to_string(g));
-        if (!(d.M_max >= d.M_min)) cfg.fail("damping.M_max", "must not be below damping.M_min");
-        check_increasing(cfg, "damping.kappa", d.kappa);
-        if (d.L_min.size() != 1 && d.L_min.size() != d.kappa.size())
-            cfg.fail("damping.L_min", "must hold one value or one per damping.kappa (" +
-                                          std::to_string(d.kappa.size()) + "), not " +
-                                          std::to_string(d.L_min.size()));
-        std::vector<std::size_t> ks;
-        for (double k : d.kappa)
-            ks.push_back(kappa_index(cfg, "damping.kappa", s.kappa, k));
-        for (std::size_t j = 0; j < ks.size(); ++j) {
-            const double L_lo = d.L_min.size() == 1 ? d.L_min[0] : d.L_min[j];
-            for (std::size_t iL = 0; iL < s.L.size(); ++iL)
-                for (std::size_t iM = 0; iM < s.M.size(); ++iM)
-                    if (s.L[iL] >= L_lo && s.L[iL] <= d.L_max && s.M[iM] >= d.M_min && s.M[iM] <= d.M_max)
-                        s.damping_cases.push_back((ks[j] * s.L.size() + iL) * s.M.size() + iM);
-        }
-        if (s.damping_cases.empty())
-            cfg.fail("damping.enabled", "no (kappa, L, M) case lies in the damping ranges");
+    if (!d.enabled) return;
+    const int g = d.grid > 0 ? d.grid : s.solver.grid;
+    if (!is_multigrid_size(g)) cfg.fail("damping.grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
+    const int gc = d.coarse_grid > 0 ? d.coarse_grid : (g + 1) / 2;
+    if (d.estimate_error && (!is_multigrid_size(gc) || gc >= g))
+        cfg.fail("damping.coarse_grid", "must be 0 or 2^k + 1 below the damping grid " + std::to_string(g));
+    if (!(d.M_max >= d.M_min)) cfg.fail("damping.M_max", "must not be below damping.M_min");
+    check_increasing(cfg, "damping.kappa", d.kappa);
+    if (d.L_min.size() != 1 && d.L_min.size() != d.kappa.size())
+        cfg.fail("damping.L_min", "must hold one value or one per damping.kappa (" +
+                                      std::to_string(d.kappa.size()) + "), not " +
+                                      std::to_string(d.L_min.size()));
+    std::vector<std::size_t> ks;
+    for (double k : d.kappa)
+        ks.push_back(kappa_index(cfg, "damping.kappa", s.kappa, k));
+    for (std::size_t j = 0; j < ks.size(); ++j) {
+        const double L_lo = d.L_min.size() == 1 ? d.L_min[0] : d.L_min[j];
+        for (std::size_t iL = 0; iL < s.L.size(); ++iL)
+            for (std::size_t iM = 0; iM < s.M.size(); ++iM)
+                if (s.L[iL] >= L_lo && s.L[iL] <= d.L_max && s.M[iM] >= d.M_min && s.M[iM] <= d.M_max)
+                    s.damping_cases.push_back((ks[j] * s.L.size() + iL) * s.M.size() + iM);
     }
+    if (s.damping_cases.empty())
+        cfg.fail("damping.enabled", "no (kappa, L, M) case lies in the damping ranges");
+}
+
+/// The [impedance] section and, when enabled, its cases; every forced run must be a valid input (e.g. >= 8
+/// time steps per period), before any job runs.
+void build_impedance(const common::Config& cfg, SweepConfig& s) {
     ImpedanceSweep& zi = s.impedance;
     zi.enabled = cfg.boolean("impedance.enabled");
     zi.w = cfg.real_list("impedance.w");
@@ -233,63 +255,72 @@ SweepConfig build(const common::Config& cfg, const std::string& source) {
     zi.grid = static_cast<int>(cfg.integer("impedance.grid"));
     zi.amplitude = cfg.real("impedance.amplitude");
     zi.fit_periods = static_cast<int>(cfg.integer("impedance.fit_periods"));
-    if (zi.enabled) {
-        const int g = zi.grid > 0 ? zi.grid : p.grid;
-        if (!is_multigrid_size(g)) cfg.fail("impedance.grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
-        if (zi.w.empty()) cfg.fail("impedance.w", "must hold at least one frequency");
-        check_increasing(cfg, "impedance.w", zi.w);
-        check_increasing(cfg, "impedance.kappa", zi.kappa);
-        if (!(zi.M_max >= zi.M_min)) cfg.fail("impedance.M_max", "must not be below impedance.M_min");
-        if (!(zi.L_max >= zi.L_min)) cfg.fail("impedance.L_max", "must not be below impedance.L_min");
-        for (double k : zi.kappa) {
-            const std::size_t ik = kappa_index(cfg, "impedance.kappa", s.kappa, k);
-            for (std::size_t iL = 0; iL < s.L.size(); ++iL)
-                for (std::size_t iM = 0; iM < s.M.size(); ++iM)
-                    if (s.L[iL] >= zi.L_min && s.L[iL] <= zi.L_max && s.M[iM] >= zi.M_min &&
-                        s.M[iM] <= zi.M_max)
-                        s.impedance_cases.push_back((ik * s.L.size() + iL) * s.M.size() + iM);
-        }
-        if (s.impedance_cases.empty())
-            cfg.fail("impedance.enabled", "no (kappa, L, M) case lies in the impedance ranges");
-        // every forced run must be a valid input (e.g. >= 8 time steps per period), before any job runs
-        const std::size_t nLM = s.L.size() * s.M.size();
-        for (std::size_t ti : s.impedance_cases)
-            for (double w : zi.w) {
-                const double M = s.M[ti % s.M.size()], L = s.L[(ti % nLM) / s.M.size()],
-                             k = s.kappa[ti / nLM];
-                try {
-                    validate(impedance_settings(s, M, L, k, w));
-                } catch (const common::Error& e) {
-                    cfg.fail("impedance.w", "w = " + common::format_value(w) + " at (M = " +
-                                                common::format_value(M) + ", L = " + common::format_value(L) +
-                                                ", kappa = " + common::format_value(k) + "): " + e.what());
-                }
-            }
+    if (!zi.enabled) return;
+    const int g = zi.grid > 0 ? zi.grid : s.solver.grid;
+    if (!is_multigrid_size(g)) cfg.fail("impedance.grid", "must be 0 or 2^k + 1 (33, 65, 129, 257, ...)");
+    if (zi.w.empty()) cfg.fail("impedance.w", "must hold at least one frequency");
+    check_increasing(cfg, "impedance.w", zi.w);
+    check_increasing(cfg, "impedance.kappa", zi.kappa);
+    if (!(zi.M_max >= zi.M_min)) cfg.fail("impedance.M_max", "must not be below impedance.M_min");
+    if (!(zi.L_max >= zi.L_min)) cfg.fail("impedance.L_max", "must not be below impedance.L_min");
+    for (double k : zi.kappa) {
+        const std::size_t ik = kappa_index(cfg, "impedance.kappa", s.kappa, k);
+        for (std::size_t iL = 0; iL < s.L.size(); ++iL)
+            for (std::size_t iM = 0; iM < s.M.size(); ++iM)
+                if (s.L[iL] >= zi.L_min && s.L[iL] <= zi.L_max && s.M[iM] >= zi.M_min && s.M[iM] <= zi.M_max)
+                    s.impedance_cases.push_back((ik * s.L.size() + iL) * s.M.size() + iM);
     }
-    s.domain_rule = "ehl::default_domain(M, L, kappa) (steady_solver.cpp): inlet enlarged for small M";
-    // Every case must be a valid solver input.
+    if (s.impedance_cases.empty())
+        cfg.fail("impedance.enabled", "no (kappa, L, M) case lies in the impedance ranges");
+    const std::size_t nLM = s.L.size() * s.M.size();
+    for (std::size_t ti : s.impedance_cases)
+        for (double w : zi.w) {
+            const double M = s.M[ti % s.M.size()], L = s.L[(ti % nLM) / s.M.size()], k = s.kappa[ti / nLM];
+            try {
+                validate(impedance_settings(s, M, L, k, w));
+            } catch (const common::Error& e) {
+                cfg.fail("impedance.w", "w = " + common::format_value(w) + " at (M = " +
+                                            common::format_value(M) + ", L = " + common::format_value(L) +
+                                            ", kappa = " + common::format_value(k) + "): " + e.what());
+            }
+        }
+}
+
+/// Every case must be a valid solver input: checked at the corners of the axes.
+void check_cases(const SweepConfig& s) {
     for (double M : {s.M.front(), s.M.back()})
         for (double L : {s.L.front(), s.L.back()})
             for (double k : {s.kappa.front(), s.kappa.back()}) {
-                SteadyProblem c = p;
+                SteadyProblem c = s.solver;
                 c.M = M;
                 c.L = L;
                 c.kappa = k;
                 try {
                     validate(c);
                 } catch (const common::Error& e) {
-                    throw common::Error(source + ": sweep case (M = " + common::format_value(M) + ", L = " +
+                    throw common::Error(s.source + ": sweep case (M = " + common::format_value(M) + ", L = " +
                                         common::format_value(L) + ", kappa = " + common::format_value(k) +
                                         ") is not a valid solver input: " + e.what());
                 }
             }
+}
+
+SweepConfig build(const common::Config& cfg, const std::string& source) {
+    SweepConfig s;
+    s.source = source;
+    build_axes(cfg, s);
+    build_solver(cfg, s);
+    build_damping(cfg, s);
+    build_impedance(cfg, s);
+    s.domain_rule = "ehl::default_domain(M, L, kappa) (steady_solver.cpp): inlet enlarged for small M";
+    check_cases(s);
     const std::string full = cfg.to_toml();
     s.stiffness_toml = without_damping_section(full);
     // sweeps without damping or impedance keep the config text (and journal fingerprint) of earlier versions
     const auto damping_at = full.find("\n[damping]\n"), impedance_at = full.find("\n[impedance]\n");
     s.effective_toml = s.stiffness_toml;
-    if (d.enabled) s.effective_toml += full.substr(damping_at, impedance_at - damping_at);
-    if (zi.enabled) s.effective_toml += full.substr(impedance_at);
+    if (s.damping.enabled) s.effective_toml += full.substr(damping_at, impedance_at - damping_at);
+    if (s.impedance.enabled) s.effective_toml += full.substr(impedance_at);
     return s;
 }
 

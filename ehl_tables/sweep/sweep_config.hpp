@@ -1,5 +1,5 @@
 #pragma once
-/// Configuration of an EHL table sweep (`ehl_tables sweep <sweep.toml>`, issue 5): the axes, the solver
+/// Configuration of an EHL table sweep (`ehl_tables sweep <sweep.toml>`): the axes, the solver
 /// options of `ehl_tables solve` and the Roelands/Dowson-Higginson closure. Strict TOML (common/config).
 
 #include "common/io/config.hpp"
@@ -12,7 +12,7 @@
 
 namespace ehl {
 
-/// Optional damping section of a sweep (`[damping]`, issue 6): transient runs at Omega for the kappa values
+/// Optional damping section of a sweep (`[damping]`): transient runs at Omega for the kappa values
 /// listed, over the axes' (L, M) within [M_min, M_max] x [L_min (per kappa), L_max], each with the
 /// numerical-error estimate.
 struct DampingSweep {
@@ -23,13 +23,13 @@ struct DampingSweep {
     double M_max = 1e9;               ///< largest M with damping [-]
     double L_max = 100.0;             ///< largest L with damping [-]
     std::vector<double> L_min{0.0};   ///< smallest L with damping, one for all kappa or one per kappa [-]
-    int grid = 0;                     ///< grid of the base run (0 = the case's stiffness grid, grid_for(M)) [-]
-    int coarse_grid = 0;              ///< grid of the spatial error estimate (0 = (grid + 1)/2) [-]
-    double dt = 0.0;                  ///< time step (0 = dX of the base grid) [-]
-    double dt_ratio = 0.5;            ///< time step of the temporal error estimate = dt_ratio * dt [-]
-    double lift = 0.05;               ///< release lift of Delta [-]
-    double t_end = 10.0;              ///< end time of each run (the fit window) [-]
-    double flag_fraction = 0.2;       ///< flag C when |numerical part| > flag_fraction * C [-]
+    int grid = 0;                ///< grid of the base run (0 = the case's stiffness grid, grid_for(M)) [-]
+    int coarse_grid = 0;         ///< grid of the spatial error estimate (0 = (grid + 1)/2) [-]
+    double dt = 0.0;             ///< time step (0 = dX of the base grid) [-]
+    double dt_ratio = 0.5;       ///< time step of the temporal error estimate = dt_ratio * dt [-]
+    double lift = 0.05;          ///< release lift of Delta [-]
+    double t_end = 10.0;         ///< end time of each run (the fit window) [-]
+    double flag_fraction = 0.2;  ///< flag C when |numerical part| > flag_fraction * C [-]
     bool estimate_error = true;  ///< run the two extra discretizations (else numerical_error = 0, unflagged)
     bool refine_estimate = true; ///< spatial estimate on grid 2n - 1 where the coarse-grid run fails
     int spring_points = 5;       ///< steady solves of the self-consistent spring per grid [-]

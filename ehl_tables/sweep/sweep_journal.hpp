@@ -1,5 +1,5 @@
 #pragma once
-/// Durable record of finished sweep cases (issue 5, item 3). The journal of table `T` is the directory
+/// Durable record of finished sweep cases. The journal of table `T` is the directory
 /// `T.journal/`: `header.json` (config fingerprint and axes) and one append-only part file per writer
 /// process, one JSON line per finished case, each line fsync'ed before the writer takes its next case.
 /// A torn last line (process killed mid-write) is ignored when reading; a case without a complete line is
@@ -37,8 +37,6 @@ public:
     void close_part();
     /// Removes the journal directory (after the table has been committed).
     void remove();
-
-    const std::filesystem::path& directory() const { return dir_; }
 
     SweepJournal(SweepJournal&& o) noexcept;
     SweepJournal& operator=(SweepJournal&&) = delete;

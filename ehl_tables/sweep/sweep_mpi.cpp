@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <mpi.h>
 #include <mutex>
 #include <set>
@@ -27,18 +28,18 @@ constexpr int tag_request = 1; ///< worker -> master: a case, please (request_id
 constexpr int tag_assign = 2;  ///< master -> worker: case index, or -1 = stop
 
 /// MPI_Init_thread / MPI_Finalize.
-class MpiSession {
+class MpiEnvironment {
 public:
-    MpiSession(int argc, char** argv) {
+    MpiEnvironment(int argc, char** argv) {
         int provided = 0;
         MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
         threads_ = provided >= MPI_THREAD_SERIALIZED;
         MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
         MPI_Comm_size(MPI_COMM_WORLD, &size_);
     }
-    ~MpiSession() { MPI_Finalize(); }
-    MpiSession(const MpiSession&) = delete;
-    MpiSession& operator=(const MpiSession&) = delete;
+    ~MpiEnvironment() { MPI_Finalize(); }
+    MpiEnvironment(const MpiEnvironment&) = delete;
+    MpiEnvironment& operator=(const MpiEnvironment&) = delete;
     int rank() const { return rank_; }
     int size() const { return size_; }
     bool threads() const { return threads_; }
@@ -252,6 +253,176 @@ void report_overhead(const OverheadClock& c, int rank) {
         1e3 * per_case, mean_case > 0 ? 100.0 * per_case / mean_case : 0.0, mean_case);
 }
 
+/// False when the MPI launcher's variables say this process is not the first rank (read before MPI starts).
+bool first_rank_by_launcher() {
+    for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+        if (const char* r = std::getenv(v); r != nullptr && std::string(r) != "0") return false;
+    return true;
+}
+
+/// Fails unless the table's directory exists (it is created) and accepts a file.
+void check_output_writable(const std::filesystem::path& out) {
+    const std::filesystem::path dir =
+        out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();
+    common::ensure_output_directory(dir);
+    common::write_text_atomic(common::temporary_path_for(out).string() + ".probe", "probe\n");
+    std::filesystem::remove(common::temporary_path_for(out).string() + ".probe");
+}
+
+/// The options that reuse finished tables (--*-from, --retry-failed) must fit together.
+void check_reuse_options(const SweepOptions& o) {
+    const bool seeded = !o.stiffness_from.empty() || !o.damping_from.empty() || !o.impedance_from.empty();
+    if (o.resume && seeded)
+        throw common::Error(std::string(!o.stiffness_from.empty() ? "--stiffness-from"
+                                        : !o.damping_from.empty() ? "--damping-from"
+                                                                  : "--impedance-from") +
+                            " is for a new sweep; --resume continues from the journal");
+    if (!o.retry_failed.empty() && !seeded)
+        throw common::Error("--retry-failed " + o.retry_failed +
+                            ": needs --stiffness-from, --damping-from or --impedance-from (the table "
+                            "whose failed cases are recomputed)");
+}
+
+/// Cases taken from finished tables (--stiffness-from, --damping-from, --impedance-from).
+struct Seed {
+    std::vector<CaseRecord> records;
+    std::size_t stiffness = 0; ///< stiffness cases among them
+    std::size_t retried = 0;   ///< failed cases left out to be recomputed (--retry-failed)
+};
+
+/// The records of the finished tables named by the options, less the failed ones of the kinds to retry;
+/// reports on stderr how many damping and impedance jobs were taken.
+Seed seed_from_tables(const SweepConfig& cfg, const SweepOptions& o) {
+    Seed seed;
+    const bool retry_stiffness = o.retry_failed == "stiffness" || o.retry_failed == "all";
+    const bool retry_damping = o.retry_failed == "damping" || o.retry_failed == "all";
+    const bool retry_impedance = o.retry_failed == "impedance" || o.retry_failed == "all";
+    // a failed case (not converged and not flagged: flagged values are computed, their quality flag would
+    // not change) is left out of the seed, so the sweep computes it again
+    auto failed = [](const CaseRecord& r) {
+        return r.status != static_cast<std::int32_t>(common::table::CaseStatus::converged) &&
+               r.status != static_cast<std::int32_t>(common::table::CaseStatus::flagged);
+    };
+    std::vector<CaseRecord>& records = seed.records;
+    if (!o.stiffness_from.empty()) {
+        records =
+            stiffness_records_from_table(cfg, common::EhlTable::read(o.stiffness_from), o.stiffness_from);
+        if (retry_stiffness) {
+            const std::size_t n = records.size();
+            records.erase(std::remove_if(records.begin(), records.end(), failed), records.end());
+            seed.retried += n - records.size();
+        }
+        seed.stiffness = records.size();
+    }
+    // the reused jobs of one kind, less the failed ones when they are to be recomputed
+    auto take = [&](JobReuse reuse, bool retry, const char* kind, const std::string& from, std::size_t jobs) {
+        if (retry) {
+            const std::size_t n = reuse.records.size();
+            reuse.records.erase(std::remove_if(reuse.records.begin(), reuse.records.end(), failed),
+                                reuse.records.end());
+            seed.retried += n - reuse.records.size();
+        }
+        if (!reuse.not_reused.empty())
+            std::fprintf(stderr, "sweep: no %s jobs taken from %s: %s\n", kind, from.c_str(),
+                         reuse.not_reused.c_str());
+        else
+            std::fprintf(stderr, "sweep: %zu of %zu %s jobs taken from %s\n", reuse.records.size(), jobs,
+                         kind, from.c_str());
+        records.insert(records.end(), std::make_move_iterator(reuse.records.begin()),
+                       std::make_move_iterator(reuse.records.end()));
+    };
+    if (!o.damping_from.empty())
+        take(damping_records_from_table(cfg, common::EhlTable::read(o.damping_from), o.damping_from),
+             retry_damping, "damping", o.damping_from, cfg.damping_cases.size());
+    if (!o.impedance_from.empty())
+        take(impedance_records_from_table(cfg, common::EhlTable::read(o.impedance_from), o.impedance_from),
+             retry_impedance, "impedance", o.impedance_from, cfg.impedance_jobs());
+    return seed;
+}
+
+/// What rank 0 sets up before the cases run.
+struct SweepPlan {
+    SweepConfig cfg;
+    std::vector<std::size_t> pending; ///< cases still to run
+    std::size_t already = 0;          ///< cases journaled before this run
+};
+
+/// Setup on rank 0: config, output check, journal (new, resumed, or new with the cases of finished tables),
+/// the cases still to run. Throws common::Error for bad input.
+SweepPlan prepare(const SweepOptions& o) {
+    if (o.out.empty()) throw common::Error("--out: a table path is required");
+    SweepPlan plan;
+    plan.cfg = load_sweep_config(o.config, o.overrides);
+    const SweepConfig& cfg = plan.cfg;
+    const std::filesystem::path out(o.out);
+    check_output_writable(out);
+    check_reuse_options(o);
+    const Seed seed = seed_from_tables(cfg, o);
+    SweepJournal j = o.resume ? SweepJournal::resume(out, cfg) : SweepJournal::create(out, cfg);
+    if (!seed.records.empty()) { // journaled like finished cases, so a killed run resumes normally
+        j.open_part(-1);
+        for (const CaseRecord& r : seed.records)
+            j.append(r);
+        j.close_part();
+    }
+    if (!o.stiffness_from.empty())
+        std::fprintf(stderr, "sweep: %zu stiffness cases taken from %s\n", seed.stiffness,
+                     o.stiffness_from.c_str());
+    if (!o.retry_failed.empty())
+        std::fprintf(stderr, "sweep: %zu failed cases (%s) not taken: recomputed\n", seed.retried,
+                     o.retry_failed.c_str());
+    std::set<std::size_t> done;
+    for (const CaseRecord& r : j.read_all())
+        done.insert(r.spec.index);
+    plan.already = done.size();
+    for (std::size_t i = 0; i < cfg.cases(); ++i)
+        if (!done.count(i)) plan.pending.push_back(i);
+    return plan;
+}
+
+/// Rank 0's part of the run: the master thread serves the other ranks while the main thread computes cases
+/// too (without thread support rank 0 only schedules; alone it computes everything); progress on stderr.
+void run_rank0(const MpiEnvironment& mpi, const SweepPlan& plan, const std::vector<CaseSpec>& cases,
+               SweepJournal& journal, KillSwitch& kill, OverheadClock& clock) {
+    const SweepConfig& cfg = plan.cfg;
+    const int size = mpi.size();
+    std::fprintf(stderr,
+                 "sweep: %zu cases (%zu M x %zu L x %zu kappa), %zu already journaled, %zu to run on %d "
+                 "rank%s, grids %s\n",
+                 cfg.cases(), cfg.M.size(), cfg.L.size(), cfg.kappa.size(), plan.already, plan.pending.size(),
+                 size, size > 1 ? "s" : "", cfg.grid_rule().c_str());
+    Progress progress(cfg.cases(), plan.already);
+    Queue queue(schedule_order(cfg, plan.pending));
+    if (size > 1 && mpi.threads()) {
+        std::thread master([&] { serve(size, queue, progress); });
+        try {
+            work_locally(cfg, cases, queue, journal, &progress, kill, clock);
+        } catch (...) {
+            std::fprintf(stderr, "sweep: rank 0 failed; aborting the job (finished cases are journaled)\n");
+            MPI_Abort(MPI_COMM_WORLD, 1);
+        }
+        master.join();
+    } else if (size > 1) {
+        serve(size, queue, progress); // no thread support: rank 0 only schedules
+    } else {
+        work_locally(cfg, cases, queue, journal, &progress, kill, clock);
+    }
+    progress.print(true);
+}
+
+/// Rank 0 at the end: the table from the journal, written to `out`; the journal removed.
+void write_table(const SweepConfig& cfg, SweepJournal& journal, const std::string& out) {
+    const std::vector<CaseRecord> records = journal.read_all();
+    const common::EhlTable table = assemble_table(cfg, records);
+    table.write(out);
+    journal.remove();
+    std::size_t failed = 0;
+    for (const CaseRecord& r : records)
+        if (r.status != 0) ++failed;
+    std::fprintf(stderr, "sweep: wrote %s: %zu cases, %zu converged, %zu failed (see `ehl_tables info %s`)\n",
+                 out.c_str(), records.size(), records.size() - failed, failed, out.c_str());
+}
+
 } // namespace
 
 int run_sweep(int argc, char** argv, const SweepOptions& o) {
@@ -261,107 +432,18 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
         if (o.out.empty()) throw common::Error("--out: a table path is required");
         (void)load_sweep_config(o.config, o.overrides);
     } catch (const common::Error&) {
-        for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
-            if (const char* r = std::getenv(v); r != nullptr && std::string(r) != "0") return 1;
+        if (!first_rank_by_launcher()) return 1;
         throw;
     }
-    MpiSession mpi(argc, argv);
+    MpiEnvironment mpi(argc, argv);
     const int rank = mpi.rank();
-    const int size = mpi.size();
 
-    // Setup on rank 0 (config, output checks, journal), then everyone agrees to go on or to stop.
-    SweepConfig cfg;
-    std::vector<std::size_t> pending;
-    std::size_t already = 0;
+    // Setup on rank 0, then everyone agrees to go on or to stop.
+    SweepPlan plan;
     std::string error;
     if (rank == 0) {
         try {
-            if (o.out.empty()) throw common::Error("--out: a table path is required");
-            cfg = load_sweep_config(o.config, o.overrides);
-            const std::filesystem::path out(o.out);
-            const std::filesystem::path dir =
-                out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();
-            common::ensure_output_directory(dir);
-            common::write_text_atomic(common::temporary_path_for(out).string() + ".probe", "probe\n");
-            std::filesystem::remove(common::temporary_path_for(out).string() + ".probe");
-            std::vector<CaseRecord> seed;
-            std::size_t seeded_stiffness = 0;
-            const bool seeded =
-                !o.stiffness_from.empty() || !o.damping_from.empty() || !o.impedance_from.empty();
-            if (o.resume && seeded)
-                throw common::Error(std::string(!o.stiffness_from.empty() ? "--stiffness-from"
-                                                : !o.damping_from.empty() ? "--damping-from"
-                                                                          : "--impedance-from") +
-                                    " is for a new sweep; --resume continues from the journal");
-            if (!o.retry_failed.empty() && !seeded)
-                throw common::Error("--retry-failed " + o.retry_failed +
-                                    ": needs --stiffness-from, --damping-from or --impedance-from (the table "
-                                    "whose failed cases "
-                                    "are recomputed)");
-            const bool retry_stiffness = o.retry_failed == "stiffness" || o.retry_failed == "all";
-            const bool retry_damping = o.retry_failed == "damping" || o.retry_failed == "all";
-            const bool retry_impedance = o.retry_failed == "impedance" || o.retry_failed == "all";
-            // a failed case (not converged and not flagged: flagged values are computed, their quality
-            // flag would not change) is left out of the seed, so the sweep computes it again
-            auto failed = [](const CaseRecord& r) {
-                return r.status != static_cast<std::int32_t>(common::table::CaseStatus::converged) &&
-                       r.status != static_cast<std::int32_t>(common::table::CaseStatus::flagged);
-            };
-            std::size_t retried = 0;
-            if (!o.stiffness_from.empty()) {
-                seed = stiffness_records_from_table(cfg, common::EhlTable::read(o.stiffness_from),
-                                                    o.stiffness_from);
-                if (retry_stiffness) {
-                    const std::size_t n = seed.size();
-                    seed.erase(std::remove_if(seed.begin(), seed.end(), failed), seed.end());
-                    retried += n - seed.size();
-                }
-                seeded_stiffness = seed.size();
-            }
-            // the reused jobs of one kind, less the failed ones when they are to be recomputed
-            auto take = [&](JobReuse reuse, bool retry, const char* kind, const std::string& from,
-                            std::size_t jobs) {
-                if (retry) {
-                    const std::size_t n = reuse.records.size();
-                    reuse.records.erase(std::remove_if(reuse.records.begin(), reuse.records.end(), failed),
-                                        reuse.records.end());
-                    retried += n - reuse.records.size();
-                }
-                if (!reuse.not_reused.empty())
-                    std::fprintf(stderr, "sweep: no %s jobs taken from %s: %s\n", kind, from.c_str(),
-                                 reuse.not_reused.c_str());
-                else
-                    std::fprintf(stderr, "sweep: %zu of %zu %s jobs taken from %s\n", reuse.records.size(),
-                                 jobs, kind, from.c_str());
-                seed.insert(seed.end(), std::make_move_iterator(reuse.records.begin()),
-                            std::make_move_iterator(reuse.records.end()));
-            };
-            if (!o.damping_from.empty())
-                take(damping_records_from_table(cfg, common::EhlTable::read(o.damping_from), o.damping_from),
-                     retry_damping, "damping", o.damping_from, cfg.damping_cases.size());
-            if (!o.impedance_from.empty())
-                take(impedance_records_from_table(cfg, common::EhlTable::read(o.impedance_from),
-                                                  o.impedance_from),
-                     retry_impedance, "impedance", o.impedance_from, cfg.impedance_jobs());
-            SweepJournal j = o.resume ? SweepJournal::resume(out, cfg) : SweepJournal::create(out, cfg);
-            if (!seed.empty()) { // journaled like finished cases, so a killed run resumes normally
-                j.open_part(-1);
-                for (const CaseRecord& r : seed)
-                    j.append(r);
-                j.close_part();
-            }
-            if (!o.stiffness_from.empty())
-                std::fprintf(stderr, "sweep: %zu stiffness cases taken from %s\n", seeded_stiffness,
-                             o.stiffness_from.c_str());
-            if (!o.retry_failed.empty())
-                std::fprintf(stderr, "sweep: %zu failed cases (%s) not taken: recomputed\n", retried,
-                             o.retry_failed.c_str());
-            std::set<std::size_t> done;
-            for (const CaseRecord& r : j.read_all())
-                done.insert(r.spec.index);
-            already = done.size();
-            for (std::size_t i = 0; i < cfg.cases(); ++i)
-                if (!done.count(i)) pending.push_back(i);
+            plan = prepare(o);
         } catch (const common::Error& e) {
             error = e.what();
         }
@@ -371,40 +453,17 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
         if (rank == 0) throw common::Error(error);
         return 1;
     }
-    if (rank != 0) cfg = load_sweep_config(o.config, o.overrides);
-    const std::vector<CaseSpec> cases = enumerate_cases(cfg);
+    if (rank != 0) plan.cfg = load_sweep_config(o.config, o.overrides);
+    const std::vector<CaseSpec> cases = enumerate_cases(plan.cfg);
     SweepJournal journal = SweepJournal::attach(o.out);
     journal.open_part(rank);
     KillSwitch kill(rank);
     OverheadClock clock;
-
     if (rank == 0) {
-        std::fprintf(stderr,
-                     "sweep: %zu cases (%zu M x %zu L x %zu kappa), %zu already journaled, %zu to run on %d "
-                     "rank%s, grids %s\n",
-                     cfg.cases(), cfg.M.size(), cfg.L.size(), cfg.kappa.size(), already, pending.size(), size,
-                     size > 1 ? "s" : "", cfg.grid_rule().c_str());
-        Progress progress(cfg.cases(), already);
-        Queue queue(schedule_order(cfg, pending));
-        if (size > 1 && mpi.threads()) {
-            std::thread master([&] { serve(size, queue, progress); });
-            try {
-                work_locally(cfg, cases, queue, journal, &progress, kill, clock);
-            } catch (...) {
-                std::fprintf(stderr,
-                             "sweep: rank 0 failed; aborting the job (finished cases are journaled)\n");
-                MPI_Abort(MPI_COMM_WORLD, 1);
-            }
-            master.join();
-        } else if (size > 1) {
-            serve(size, queue, progress); // no thread support: rank 0 only schedules
-        } else {
-            work_locally(cfg, cases, queue, journal, &progress, kill, clock);
-        }
-        progress.print(true);
+        run_rank0(mpi, plan, cases, journal, kill, clock);
     } else {
         try {
-            work_remotely(cfg, cases, journal, kill, clock);
+            work_remotely(plan.cfg, cases, journal, kill, clock);
         } catch (const std::exception& e) {
             std::fprintf(stderr,
                          "sweep: rank %d failed: %s; aborting the job (finished cases are journaled)\n", rank,
@@ -414,17 +473,7 @@ int run_sweep(int argc, char** argv, const SweepOptions& o) {
     }
     journal.close_part();
     report_overhead(clock, rank);
-    if (rank != 0) return 0;
-
-    const std::vector<CaseRecord> records = journal.read_all();
-    const common::EhlTable table = assemble_table(cfg, records);
-    table.write(o.out);
-    journal.remove();
-    std::size_t failed = 0;
-    for (const CaseRecord& r : records)
-        if (r.status != 0) ++failed;
-    std::fprintf(stderr, "sweep: wrote %s: %zu cases, %zu converged, %zu failed (see `ehl_tables info %s`)\n",
-                 o.out.c_str(), records.size(), records.size() - failed, failed, o.out.c_str());
+    if (rank == 0) write_table(plan.cfg, journal, o.out);
     return 0;
 }
 

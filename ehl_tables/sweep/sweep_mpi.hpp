@@ -1,8 +1,8 @@
 #pragma once
-/// The MPI layer of the table sweep (the only code that includes mpi.h): RAII MPI session, dynamic
-/// scheduling (rank 0 runs a light master thread that hands out cases on request while its main thread
-/// computes cases too), progress on stderr, fault injection for tests, and the final assembly of the table
-/// by rank 0 from the journal.
+/// The MPI layer of the table sweep (the only code that includes mpi.h): RAII MPI environment
+/// (MPI_Init_thread / MPI_Finalize), dynamic scheduling (rank 0 runs a light master thread that hands out
+/// cases on request while its main thread computes cases too), progress on stderr, fault injection for tests,
+/// and the final assembly of the table by rank 0 from the journal.
 ///
 /// Fault injection (tests): EHLB_SWEEP_KILL_AFTER=N makes a rank SIGKILL itself right after journaling
 /// its N-th case; EHLB_SWEEP_KILL_RANK=r restricts it to rank r.

@@ -430,7 +430,10 @@ ImpedanceReuse impedance_records_from_table(const SweepConfig& cfg, const common
     return out;
 }
 
-common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRecord>& records) {
+namespace {
+
+/// An empty table on the config's axes, with the damping and impedance sections it enables.
+common::EhlTable empty_table(const SweepConfig& cfg) {
     common::EhlTable tab(cfg.M, cfg.L, cfg.kappa);
     if (cfg.damping.enabled) {
         common::TableDamping d;
@@ -452,40 +455,46 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
         z.status.assign(tab.size() * z.w.size(), static_cast<std::int32_t>(t::CaseStatus::not_computed));
         tab.impedance = std::move(z);
     }
-    for (const CaseRecord& r : records) {
-        const std::size_t i = r.spec.table_index;
-        if (i >= tab.size())
-            throw common::Error("sweep: case index " + std::to_string(i) + " outside the table");
-        if (r.spec.kind == CaseKind::damping) {
-            if (!tab.damping)
-                throw common::Error("sweep: damping record for case " + std::to_string(i) +
-                                    " but the config has no [damping] section");
-            tab.damping->C[i] = r.C;
-            tab.damping->numerical_error[i] = r.numerical_error;
-            tab.damping->fit_rms[i] = r.fit_rms;
-            tab.damping->estimate_grid[i] = r.space_grid;
-            tab.damping->status[i] = r.status;
-            continue;
-        }
-        if (r.spec.kind == CaseKind::impedance) {
-            if (!tab.impedance || r.spec.iw >= tab.impedance->w.size())
-                throw common::Error("sweep: impedance record for case " + std::to_string(i) +
-                                    " outside the config's [impedance] section");
-            const std::size_t j = tab.impedance->index(i, r.spec.iw);
-            tab.impedance->k[j] = r.k;
-            tab.impedance->C[j] = r.C;
-            tab.impedance->status[j] = r.status;
-            continue;
-        }
-        tab.status[i] = r.status;
-        tab.delta_inf[i] = r.delta_inf;
-        tab.hc[i] = r.hc;
-        tab.hmin[i] = r.hmin;
-        tab.pmax[i] = r.pmax;
-        tab.residual[i] = r.residual;
-        tab.wall_s[i] = r.wall_s;
+    return tab;
+}
+
+/// Puts one record into its section of the table.
+void place_record(common::EhlTable& tab, const CaseRecord& r) {
+    const std::size_t i = r.spec.table_index;
+    if (i >= tab.size()) throw common::Error("sweep: case index " + std::to_string(i) + " outside the table");
+    if (r.spec.kind == CaseKind::damping) {
+        if (!tab.damping)
+            throw common::Error("sweep: damping record for case " + std::to_string(i) +
+                                " but the config has no [damping] section");
+        tab.damping->C[i] = r.C;
+        tab.damping->numerical_error[i] = r.numerical_error;
+        tab.damping->fit_rms[i] = r.fit_rms;
+        tab.damping->estimate_grid[i] = r.space_grid;
+        tab.damping->status[i] = r.status;
+        return;
     }
-    common::TableMeta& m = tab.meta;
+    if (r.spec.kind == CaseKind::impedance) {
+        if (!tab.impedance || r.spec.iw >= tab.impedance->w.size())
+            throw common::Error("sweep: impedance record for case " + std::to_string(i) +
+                                " outside the config's [impedance] section");
+        const std::size_t j = tab.impedance->index(i, r.spec.iw);
+        tab.impedance->k[j] = r.k;
+        tab.impedance->C[j] = r.C;
+        tab.impedance->status[j] = r.status;
+        return;
+    }
+    tab.status[i] = r.status;
+    tab.delta_inf[i] = r.delta_inf;
+    tab.hc[i] = r.hc;
+    tab.hmin[i] = r.hmin;
+    tab.pmax[i] = r.pmax;
+    tab.residual[i] = r.residual;
+    tab.wall_s[i] = r.wall_s;
+}
+
+/// Provenance, solver settings and the failed cases of the sweep.
+common::TableMeta table_meta(const SweepConfig& cfg, const std::vector<CaseRecord>& records) {
+    common::TableMeta m;
     m.program_version = common::program_version();
     m.git_commit = common::git_commit();
     const std::time_t now = std::time(nullptr);
@@ -509,6 +518,16 @@ common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRe
                           (r.spec.kind == CaseKind::impedance ? "w = " + common::format_value(r.spec.w) + ": "
                                                               : std::string()) +
                           t::to_string(static_cast<t::CaseStatus>(r.status)) + " (" + r.reason + ")\n";
+    return m;
+}
+
+} // namespace
+
+common::EhlTable assemble_table(const SweepConfig& cfg, const std::vector<CaseRecord>& records) {
+    common::EhlTable tab = empty_table(cfg);
+    for (const CaseRecord& r : records)
+        place_record(tab, r);
+    tab.meta = table_meta(cfg, records);
     return tab;
 }
 

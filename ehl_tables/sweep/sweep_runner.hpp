@@ -14,7 +14,7 @@ namespace ehl {
 /// What a job computes.
 enum class CaseKind {
     stiffness = 0, ///< steady solve: /stiffness/*
-    damping = 1,   ///< transient runs with the damping fit and its error estimate: /damping/* (issue 6)
+    damping = 1,   ///< transient runs with the damping fit and its error estimate: /damping/*
     impedance = 2, ///< one forced oscillation (or, at w = 0, the steady limit): /impedance/*
 };
 

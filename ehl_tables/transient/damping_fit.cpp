@@ -252,8 +252,8 @@ DampingRunResult run_damping(const TransientProblem& problem, int spring_points)
     const auto t0 = Clock::now();
     const double c0 = thread_cpu_s();
     DampingRunResult r;
-    r.transient = run_transient(problem);
-    const TransientResult& tr = r.transient;
+    r.transient = run_ehl_transient(problem);
+    const EhlTransientResult& tr = r.transient;
     DampingRun& s = r.summary;
     s.grid = tr.grid;
     s.dt = tr.dt;

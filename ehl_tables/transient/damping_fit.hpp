@@ -1,5 +1,5 @@
 #pragma once
-/// Damping of the lubricated contact from a transient run (issue 6, section 4.2 of the paper):
+/// Damping of the lubricated contact from a transient run (section 4.2 of the paper):
 ///  * the self-consistent EHL spring of eq 10, Delta = Delta_inf(I M, L) I^(2/3), with Delta_inf(M') from
 ///    steady solves of the *same* discretization at loads I_k M (each on the reference case's physical
 ///    domain and grid, so the discrete problem is the reference one at force I_k exactly);
@@ -120,7 +120,7 @@ struct DampingRun {
 
 /// One damping run: the transient, the self-consistent spring over the run's force range, the fit.
 struct DampingRunResult {
-    TransientResult transient;
+    EhlTransientResult transient;
     std::optional<SolverSpring> spring;
     DampingFit fit;
     DampingRun summary;

@@ -2,8 +2,8 @@
 
 #include "common/core/error.hpp"
 #include "common/physics/moes.hpp"
-#include "ehl_tables/steady/discretization.hpp"
 #include "ehl_tables/multigrid/fas_cycle.hpp"
+#include "ehl_tables/steady/discretization.hpp"
 #include "ehl_tables/steady/solver_timing.hpp"
 
 #include <algorithm>
@@ -17,26 +17,16 @@ namespace ehl {
 
 namespace {
 
-Physics physics_of(const SteadyProblem& p) {
-    const double abar = common::alpha_bar(p.M, p.L, p.kappa);
-    return make_physics(p.M, p.kappa,
-                        common::scale_with_closure(p.viscosity, p.density, abar, p.alpha_ref, p.z, p.p0));
-}
-
-CycleParams cycle_params(const SteadyProblem& p, int coarse_grid, int coarse_iterations) {
-    CycleParams cp;
-    cp.coarse_grid = coarse_grid;
-    cp.pre_sweeps = p.pre_sweeps;
-    cp.post_sweeps = p.post_sweeps;
-    cp.gamma = p.gamma;
+/// The cycle settings of the runs that continue from a converged steady solution (the tightened steady
+/// solve, the time steps, the held films): those of the steady solve with `coarse_iterations`, Delta by
+/// the outer secant update at full step, no thick-film slope floor and no line search.
+CycleParams restart_cycle_params(const SteadyProblem& p, int coarse_grid, int coarse_iterations) {
+    CycleParams cp = cycle_params(p, coarse_grid);
     cp.coarse_iterations = coarse_iterations;
-    cp.delta_relax = p.delta_relax;
     cp.delta_in_cycle = false;
     cp.delta_outer_relax = 1.0;
-    cp.delta_min_slope = p.delta_min_slope;
-    cp.correction_mask_neighbours = p.correction_mask_neighbours;
-    cp.line_search = false;
-    cp.relax = p.relax;
+    cp.thick_film = false;
+    cp.line_search = false; // (line_search_growth then unused)
     return cp;
 }
 
@@ -128,8 +118,8 @@ SteadySolution solve_steady_tight(const SteadyProblem& problem, double tol_resid
     const auto t0 = Clock::now();
     SteadySolution s = solve_steady(problem);
     if (!s.converged) return s;
-    const Physics phys = physics_of(problem);
-    FasSolver fs(cycle_params(problem, s.coarse_grid, problem.coarse_iterations), phys,
+    const Physics phys = physics_at(problem, problem.M);
+    FasSolver fs(restart_cycle_params(problem, s.coarse_grid, problem.coarse_iterations), phys,
                  make_grid(s.domain, s.grid));
     Level& t = fs.top();
     set_start(t, s);
@@ -167,95 +157,136 @@ SteadySolution solve_steady_tight(const SteadyProblem& problem, double tol_resid
     return s;
 }
 
-TransientResult run_transient(const TransientProblem& pb) {
-    validate(pb);
-    const auto t0 = Clock::now();
-    const double c0 = thread_cpu_s();
-    TransientResult out;
-    out.omega = pb.omega;
-    out.domain =
-        pb.steady.domain ? *pb.steady.domain : default_domain(pb.steady.M, pb.steady.L, pb.steady.kappa);
-    out.grid = pb.steady.grid;
-    out.dx = make_grid(out.domain, out.grid).hx;
-    out.dt = pb.dt > 0.0 ? pb.dt : out.dx;
-    // 1. steady start, polished to the step tolerances (the equilibrium of this discretization)
-    SteadySolution s =
-        solve_steady_tight(pb.steady, pb.tol_residual_steady, pb.tol_force_steady, pb.tol_delta_steady);
-    if (!s.converged) {
-        out.reason = "steady start not converged: " + s.reason;
-        out.steady = std::move(s);
-        out.wall_s = seconds_since(t0);
-        return out;
+namespace {
+
+/// Approach, velocity and acceleration of the ball (Newmark average acceleration) [-].
+struct Ball {
+    double D = 0.0; ///< Delta [-]
+    double V = 0.0; ///< dDelta/dT [-]
+    double A = 0.0; ///< d2Delta/dT2 [-]
+};
+
+/// Appends the time level T (ball b, fields of t, step statistics) to the histories.
+void record(TransientHistory& h, const Level& t, const Ball& b, double T, int cycles, double res,
+            double ferr) {
+    h.T.push_back(T);
+    h.delta.push_back(b.D);
+    h.velocity.push_back(b.V);
+    h.acceleration.push_back(b.A);
+    h.force.push_back(load_integral(t));
+    h.hc.push_back(centre_film(t.g, t.H));
+    h.hmin.push_back(t.H.minCoeff());
+    h.pmax.push_back(t.P.maxCoeff());
+    h.residual.push_back(res);
+    h.force_residual.push_back(ferr);
+    h.cycles.push_back(cycles);
+}
+
+/// Stores P and H of step n when n is one of the snapshot steps.
+void snapshot(EhlTransientResult& out, const Level& t, const std::vector<int>& snap_steps, int n, double dt) {
+    for (int k : snap_steps)
+        if (k == n) {
+            out.snapshots.push_back({n * dt, t.P, t.H});
+            break;
+        }
+}
+
+/// Release: holds the ball at Delta_0 = Delta_inf - lift until the film is steady (Reynolds at fixed
+/// Delta). Returns false, with the reason, when that does not converge.
+bool hold_at_lift(FasSolver& fs, const TransientProblem& pb, double delta_inf, StepState& st,
+                  std::string& reason) {
+    if (pb.lift == 0.0) return true;
+    Level& t = fs.top();
+    t.delta = delta_inf - pb.lift;
+    fs.refresh(t);
+    const int c = iterate(fs, false, pb.tol_residual_steady, pb.tol_force_steady, pb.tol_delta_steady,
+                          4 * pb.max_cycles_per_step, st);
+    if (c >= 0) return true;
+    reason = "held film at Delta_0 = " + common::format_value(t.delta) + " not converged: residual " +
+             common::format_value(st.res);
+    return false;
+}
+
+/// The squeeze term of step n: BDF2 from rho H at n-1 (q1) and n-2 (q2), implicit Euler when bdf1.
+void set_squeeze(Level& t, const TransientProblem& pb, bool bdf1, double dt, const Field& q1,
+                 const Field& q2) {
+    if (pb.squeeze) {
+        t.squeeze_coef = (bdf1 ? 1.0 : 1.5) / dt;
+        t.squeeze_src = bdf1 ? Field(-q1 / dt) : Field(-(2.0 * q1 - 0.5 * q2) / dt);
+    } else {
+        t.squeeze_coef = 0.0;
+        t.squeeze_src.resize(0, 0);
     }
-    const Physics phys = physics_of(pb.steady);
-    const Grid fine = make_grid(s.domain, s.grid);
-    FasSolver fs(cycle_params(pb.steady, s.coarse_grid, pb.coarse_iterations), phys, fine);
-    const RelaxParams steady_relax = fs.pb.relax;
+}
+
+/// The load equation of step n with its start value of Delta: the equation of motion through the Newmark
+/// predictor dpred, or (forced oscillation) the prescribed Delta(T_n) with no load equation.
+void set_load_equation(Level& t, const TransientProblem& pb, const Ball& b, double delta_inf, int n,
+                       double dt, double dpred) {
+    if (pb.forced_amplitude != 0.0) {
+        t.delta_coef = 0.0;
+        t.force_rhs = 1.0;
+        t.delta = delta_inf + pb.forced_amplitude * std::sin(pb.forced_w * n * dt);
+    } else {
+        t.delta_coef = 4.0 / (pb.omega * pb.omega * dt * dt);
+        t.force_rhs = 1.0 + t.delta_coef * dpred;
+        t.delta = b.D + dt * b.V + 0.5 * dt * dt * b.A; // guess: acceleration unchanged
+    }
+}
+
+/// Solves step n from its start guess (Delta dguess, pressure P0). A step that does not converge is
+/// repeated from the same guess with damped Gauss-Seidel (0.6, then 0.4, then 0.3 with Jacobi distributive
+/// 0.2: the steady solver's values), which is then kept for the rest of the run. Returns the cycles of the
+/// last attempt (negative if it did not converge); counts cycles and repeats in out.
+int solve_step(FasSolver& fs, const TransientProblem& pb, int n, double dguess, const Field& P0,
+               StepState& st, EhlTransientResult& out) {
+    Level& t = fs.top();
+    const bool forced = pb.forced_amplitude != 0.0;
+    // a Delta error e becomes an acceleration error 4 e/dT^2 in Newmark: the Delta change is weighed as the
+    // force it stands for, (delta_coef + dry stiffness 1.5) * |change|
+    int c = iterate(fs, !forced, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
+                    pb.trace, t.delta_coef + 1.5, forced);
+    out.total_cycles += std::abs(c);
+    for (double w : {0.6, 0.4, 0.3}) {
+        if (c >= 0 || !(w < fs.pb.relax.omega_gs)) continue;
+        fs.pb.relax.omega_gs = w;
+        if (w < 0.4) fs.pb.relax = heavily_damped(fs.pb.relax);
+        ++out.relax_fallbacks;
+        t.delta = dguess;
+        t.P = P0;
+        fs.refresh(t);
+        if (pb.trace)
+            std::fprintf(stderr, "step %d repeated with omega_gs = %g, omega_jd = %g\n", n, w,
+                         fs.pb.relax.omega_jd);
+        c = iterate(fs, !forced, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
+                    pb.trace, t.delta_coef + 1.5, forced);
+        out.total_cycles += std::abs(c);
+    }
+    return c;
+}
+
+/// The ball after step n with the solved approach Dn: Newmark average acceleration, or the prescribed
+/// motion of a forced oscillation.
+void advance_ball(Ball& b, const TransientProblem& pb, double Dn, double dpred, int n, double dt) {
+    const double fa = pb.forced_amplitude, fw = pb.forced_w;
+    if (fa != 0.0) {
+        b.V = fa * fw * std::cos(fw * n * dt);
+        b.A = -fa * fw * fw * std::sin(fw * n * dt);
+    } else {
+        const double An = 4.0 * (Dn - dpred) / (dt * dt);
+        b.V += 0.5 * dt * (b.A + An);
+        b.A = An;
+    }
+    b.D = Dn;
+}
+
+/// Marches the time steps n = 1..nsteps from the released state (ball b, fields of the finest level),
+/// recording every time level in out; out.converged is false if a step failed.
+void march(FasSolver& fs, const TransientProblem& pb, Ball b, int nsteps, const std::vector<int>& snap_steps,
+           StepState& st, EhlTransientResult& out) {
     Level& t = fs.top();
     const double dt = out.dt;
-    const int nsteps = static_cast<int>(std::llround(pb.t_end / dt));
-    out.delta_inf = s.delta_inf;
-    set_start(t, s);
-    t.force_rhs = 1.0;
-    t.delta_coef = 0.0;
-    fs.refresh(t);
-
-    // 2. release: held at Delta_0 (Reynolds at fixed Delta, steady film), then let go
-    StepState st;
-    if (pb.lift != 0.0) {
-        t.delta = s.delta_inf - pb.lift;
-        fs.refresh(t);
-        const int c = iterate(fs, false, pb.tol_residual_steady, pb.tol_force_steady, pb.tol_delta_steady,
-                              4 * pb.max_cycles_per_step, st);
-        if (c < 0) {
-            out.reason = "held film at Delta_0 = " + common::format_value(t.delta) +
-                         " not converged: residual " + common::format_value(st.res);
-            out.steady = std::move(s);
-            out.wall_s = seconds_since(t0);
-            return out;
-        }
-    }
-    out.steady = std::move(s);
     const bool forced = pb.forced_amplitude != 0.0;
-    const double fa = pb.forced_amplitude, fw = pb.forced_w;
-    out.delta0 = t.delta;
-    out.velocity0 = forced ? fa * fw : pb.velocity;
-    out.force0 = load_integral(t);
-    const double w2 = pb.omega * pb.omega;
-    double D = t.delta, V = out.velocity0, A = forced ? 0.0 : w2 * (1.0 - out.force0);
-    TransientHistory& h = out.history;
-    auto record = [&](double T, int cycles, double res, double ferr) {
-        h.T.push_back(T);
-        h.delta.push_back(D);
-        h.velocity.push_back(V);
-        h.acceleration.push_back(A);
-        h.force.push_back(load_integral(t));
-        h.hc.push_back(centre_film(t.g, t.H));
-        h.hmin.push_back(t.H.minCoeff());
-        h.pmax.push_back(t.P.maxCoeff());
-        h.residual.push_back(res);
-        h.force_residual.push_back(ferr);
-        h.cycles.push_back(cycles);
-    };
-    std::vector<int> snap_steps;
-    for (double ts : pb.snapshot_times)
-        snap_steps.push_back(std::clamp(static_cast<int>(std::llround(ts / dt)), 0, nsteps));
-    auto snapshot = [&](int n) {
-        for (int k : snap_steps)
-            if (k == n) {
-                out.snapshots.push_back({n * dt, t.P, t.H});
-                break;
-            }
-    };
-    compute_residual(t, phys, true);
-    record(0.0, 0, mean_abs_residual(t), 0.0);
-    snapshot(0);
-    out.setup_s = seconds_since(t0);
-    const double c1 = thread_cpu_s();
-
-    // 3. time steps
-    fs.pb.relax = steady_relax;
-    fs.pb.relax.omega_gs = pb.omega_gs;
     Field q1 = t.rho * t.H, q2 = q1; // rho H at n-1 and n-2 (the held film was steady: q(-dT) = q(0))
     Field p1 = t.P, p2 = t.P;        // pressure at n-1, n-2 (start guess by extrapolation)
     Field pguess = t.P;              // start guess of the step (kept for a repeated step)
@@ -263,51 +294,15 @@ TransientResult run_transient(const TransientProblem& pb) {
     out.converged = true;
     for (int n = 1; n <= nsteps; ++n) {
         const bool bdf1 = n == 1 && out.velocity0 != 0.0; // moving start: no consistent history before T = 0
-        if (pb.squeeze) {
-            t.squeeze_coef = (bdf1 ? 1.0 : 1.5) / dt;
-            t.squeeze_src = bdf1 ? Field(-q1 / dt) : Field(-(2.0 * q1 - 0.5 * q2) / dt);
-        } else {
-            t.squeeze_coef = 0.0;
-            t.squeeze_src.resize(0, 0);
-        }
-        const double dpred = D + dt * V + 0.25 * dt * dt * A; // Newmark predictor (beta = 1/4)
-        if (forced) {
-            t.delta_coef = 0.0;
-            t.force_rhs = 1.0;
-            t.delta = out.delta_inf + fa * std::sin(fw * n * dt);
-        } else {
-            t.delta_coef = 4.0 / (w2 * dt * dt);
-            t.force_rhs = 1.0 + t.delta_coef * dpred;
-            t.delta = D + dt * V + 0.5 * dt * dt * A; // guess: acceleration unchanged
-        }
+        set_squeeze(t, pb, bdf1, dt, q1, q2);
+        const double dpred = b.D + dt * b.V + 0.25 * dt * dt * b.A; // Newmark predictor (beta = 1/4)
+        set_load_equation(t, pb, b, out.delta_inf, n, dt, dpred);
         if (n >= 2) t.P = (2.0 * p1 - p2).max(0.0);
         fs.refresh(t);
         if (pb.trace) std::fprintf(stderr, "step %d (T = %.4f):\n", n, n * dt);
-        // a Delta error e becomes an acceleration error 4 e/dT^2 in Newmark: the Delta change is weighed as
-        // the force it stands for, (delta_coef + dry stiffness 1.5) * |change|
         const double dguess = t.delta;
         if (n >= 2) pguess = t.P;
-        int c = iterate(fs, !forced, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
-                        pb.trace, t.delta_coef + 1.5, forced);
-        out.total_cycles += std::abs(c);
-        // a step that does not converge is repeated from the same guess with damped Gauss-Seidel (0.6, then
-        // 0.4, then 0.3 with Jacobi distributive 0.2: the steady solver's values), which is then kept for
-        // the rest of the run
-        for (double w : {0.6, 0.4, 0.3}) {
-            if (c >= 0 || !(w < fs.pb.relax.omega_gs)) continue;
-            fs.pb.relax.omega_gs = w;
-            if (w < 0.4) fs.pb.relax = heavily_damped(fs.pb.relax);
-            ++out.relax_fallbacks;
-            t.delta = dguess;
-            t.P = n >= 2 ? pguess : p1;
-            fs.refresh(t);
-            if (pb.trace)
-                std::fprintf(stderr, "step %d repeated with omega_gs = %g, omega_jd = %g\n", n, w,
-                             fs.pb.relax.omega_jd);
-            c = iterate(fs, !forced, pb.tol_residual, pb.tol_force, pb.tol_delta, pb.max_cycles_per_step, st,
-                        pb.trace, t.delta_coef + 1.5, forced);
-            out.total_cycles += std::abs(c);
-        }
+        const int c = solve_step(fs, pb, n, dguess, n >= 2 ? pguess : p1, st, out);
         if (!st.finite) {
             out.converged = false;
             out.reason = "non-finite iterate at step " + std::to_string(n) +
@@ -324,19 +319,10 @@ TransientResult run_transient(const TransientProblem& pb) {
             ++out.unconverged_steps;
             out.converged = false;
         }
-        const double Dn = t.delta;
-        if (forced) {
-            V = fa * fw * std::cos(fw * n * dt);
-            A = -fa * fw * fw * std::sin(fw * n * dt);
-        } else {
-            const double An = 4.0 * (Dn - dpred) / (dt * dt);
-            V += 0.5 * dt * (A + An);
-            A = An;
-        }
-        D = Dn;
+        advance_ball(b, pb, t.delta, dpred, n, dt);
         out.steps = n;
-        record(n * dt, std::abs(c), st.res, forced ? 0.0 : st.ferr); // forced: no load equation
-        snapshot(n);
+        record(out.history, t, b, n * dt, std::abs(c), st.res, forced ? 0.0 : st.ferr); // forced: no load eq.
+        snapshot(out, t, snap_steps, n, dt);
         q2 = q1;
         q1 = t.rho * t.H;
         p2 = p1;
@@ -349,6 +335,69 @@ TransientResult run_transient(const TransientProblem& pb) {
     if (out.unconverged_steps > 1)
         out.reason += " (" + std::to_string(out.unconverged_steps) + " steps not converged)";
     out.work_units = fs.work - work0;
+}
+
+} // namespace
+
+EhlTransientResult run_ehl_transient(const TransientProblem& pb) {
+    validate(pb);
+    const auto t0 = Clock::now();
+    const double c0 = thread_cpu_s();
+    EhlTransientResult out;
+    out.omega = pb.omega;
+    out.domain =
+        pb.steady.domain ? *pb.steady.domain : default_domain(pb.steady.M, pb.steady.L, pb.steady.kappa);
+    out.grid = pb.steady.grid;
+    out.dx = make_grid(out.domain, out.grid).hx;
+    out.dt = pb.dt > 0.0 ? pb.dt : out.dx;
+    // 1. steady start, polished to the step tolerances (the equilibrium of this discretization)
+    SteadySolution s =
+        solve_steady_tight(pb.steady, pb.tol_residual_steady, pb.tol_force_steady, pb.tol_delta_steady);
+    if (!s.converged) {
+        out.reason = "steady start not converged: " + s.reason;
+        out.steady = std::move(s);
+        out.wall_s = seconds_since(t0);
+        return out;
+    }
+    const Physics phys = physics_at(pb.steady, pb.steady.M);
+    const Grid fine = make_grid(s.domain, s.grid);
+    FasSolver fs(restart_cycle_params(pb.steady, s.coarse_grid, pb.coarse_iterations), phys, fine);
+    const RelaxParams steady_relax = fs.pb.relax;
+    Level& t = fs.top();
+    const double dt = out.dt;
+    const int nsteps = static_cast<int>(std::llround(pb.t_end / dt));
+    out.delta_inf = s.delta_inf;
+    set_start(t, s);
+    t.force_rhs = 1.0;
+    t.delta_coef = 0.0;
+    fs.refresh(t);
+
+    // 2. release: held at Delta_0 (Reynolds at fixed Delta, steady film), then let go
+    StepState st;
+    const bool held = hold_at_lift(fs, pb, s.delta_inf, st, out.reason);
+    out.steady = std::move(s);
+    if (!held) {
+        out.wall_s = seconds_since(t0);
+        return out;
+    }
+    const bool forced = pb.forced_amplitude != 0.0;
+    out.delta0 = t.delta;
+    out.velocity0 = forced ? pb.forced_amplitude * pb.forced_w : pb.velocity;
+    out.force0 = load_integral(t);
+    const Ball b{t.delta, out.velocity0, forced ? 0.0 : pb.omega * pb.omega * (1.0 - out.force0)};
+    std::vector<int> snap_steps;
+    for (double ts : pb.snapshot_times)
+        snap_steps.push_back(std::clamp(static_cast<int>(std::llround(ts / dt)), 0, nsteps));
+    compute_residual(t, phys, true);
+    record(out.history, t, b, 0.0, 0, mean_abs_residual(t), 0.0);
+    snapshot(out, t, snap_steps, 0, dt);
+    out.setup_s = seconds_since(t0);
+    const double c1 = thread_cpu_s();
+
+    // 3. time steps
+    fs.pb.relax = steady_relax;
+    fs.pb.relax.omega_gs = pb.omega_gs;
+    march(fs, pb, b, nsteps, snap_steps, st, out);
     out.wall_s = seconds_since(t0);
     out.cpu_s = thread_cpu_s() - c0;
     out.steps_cpu_s = thread_cpu_s() - c1;
@@ -367,8 +416,8 @@ LowFrequencyResponse low_frequency_response(const TransientProblem& pb, double e
         return out;
     }
     out.delta_inf = s.delta_inf;
-    const Physics phys = physics_of(pb.steady);
-    FasSolver fs(cycle_params(pb.steady, s.coarse_grid, pb.coarse_iterations), phys,
+    const Physics phys = physics_at(pb.steady, pb.steady.M);
+    FasSolver fs(restart_cycle_params(pb.steady, s.coarse_grid, pb.coarse_iterations), phys,
                  make_grid(s.domain, s.grid));
     Level& t = fs.top();
     t.force_rhs = 1.0;

@@ -1,5 +1,5 @@
 #pragma once
-/// Transient EHL point/elliptical contact with the ball's equation of motion (issue 6), in the paper's
+/// Transient EHL point/elliptical contact with the ball's equation of motion, in the paper's
 /// Hertzian scaling (X = x/a, Y = y/b, P = p/p_h, H = h/c, Delta = delta/c, T = t u_s/(2a)):
 ///   Reynolds (eq 1) with the squeeze term d(rho H)/dT by BDF2 (second order; the first step after a
 ///   velocity release is implicit Euler), film eq 3, and the equation of motion (eq 4)
@@ -24,13 +24,14 @@
 
 namespace ehl {
 
-/// Omega = 2 pi/sqrt(1.5) = 5.13: dry undamped dimensionless period 1 (NOTES.md 1).
+/// Omega = 2 pi/sqrt(1.5) = 5.13: dry undamped dimensionless period 1 (docs/physics_conventions.md,
+/// Conventions).
 inline constexpr double omega_unit_period = 5.130199320647456;
 
 /// Input of one transient run.
 struct TransientProblem {
     SteadyProblem steady;             ///< contact (M, L, kappa, lubricant, grid, domain) and the start solve
-    double omega = omega_unit_period; ///< dimensionless frequency Omega (eq 5, NOTES.md) [-]
+    double omega = omega_unit_period; ///< dimensionless frequency Omega (eq 5) [-]
     double lift = 0.05;               ///< Delta_0 = Delta_inf - lift (ball held there, then released) [-]
     double velocity = 0.0;            ///< dDelta/dT at release [-]
     double t_end = 10.0;              ///< end time T [-]
@@ -87,7 +88,7 @@ struct FieldSnapshot {
 };
 
 /// Output of a transient run.
-struct TransientResult {
+struct EhlTransientResult {
     TransientHistory history;
     std::vector<FieldSnapshot> snapshots;
     SteadySolution steady;  ///< the steady start (polished to the step tolerances): delta_inf, domain, X, Y
@@ -115,7 +116,7 @@ struct TransientResult {
 
 /// Runs one transient (never throws for numerical failure: converged = false with the reason; throws
 /// common::Error for invalid input).
-TransientResult run_transient(const TransientProblem& problem);
+EhlTransientResult run_ehl_transient(const TransientProblem& problem);
 
 /// Steady solve tightened to the given tolerances (solve_steady, then further FAS cycles with the secant
 /// Delta update): the equilibria and spring points of the damping fit must be converged beyond the

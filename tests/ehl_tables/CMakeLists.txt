@@ -19,7 +19,7 @@ ehlb_add_script_test(Sweep.MpiKillAndResume
   TIMEOUT 600
   SERIAL)
 
-# Transient EHL with the equation of motion, damping fit and its error estimate (issue 6): coarse grids.
+# Transient EHL with the equation of motion, damping fit and its error estimate: coarse grids.
 ehlb_add_test(test_ehl_transient
   SOURCES transient/test_ehl_transient.cpp
   LIBS ehl

@@ -1,5 +1,5 @@
-#include "common/physics/ehl_fits.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/ehl_fits.hpp"
 #include "common/physics/film_formulas.hpp"
 #include "common/physics/moes.hpp"
 
@@ -9,7 +9,8 @@
 using namespace common;
 
 TEST(EhlFits, HandComputedValues) {
-    // Values evaluated by hand (Python, independent of this code) from the corrected fits of NOTES.md.
+    // Values evaluated by hand (Python, independent of this code) from the corrected fits
+    // (docs/physics_conventions.md, Corrected equations).
     EXPECT_NEAR(delta_inf_fit(200, 10, 1.0).value, 0.9223945644818068, 1e-13);
     EXPECT_NEAR(delta_inf_fit(200, 10, 0.22).value, 0.8006141807170583, 1e-13);
     EXPECT_NEAR(delta_inf_fit(200, 10, 0.05).value, 0.5916129262717578, 1e-13);
@@ -21,7 +22,7 @@ TEST(EhlFits, HandComputedValues) {
     const PowerLaw k005 = delta_inf_fit_kappa_005(10);
     EXPECT_NEAR(k005.p, 30.5, 1e-12);
     EXPECT_NEAR(k005.q, -0.8140823264092805, 1e-14);
-    // eq 11: C(200, 10) = 0.0066 (NOTES.md)
+    // eq 11: C(200, 10) = 0.0066 (docs/physics_conventions.md, Corrected equations)
     EXPECT_NEAR(damping_fit(200, 10).value, 0.006551357146086357, 1e-15);
 }
 
@@ -65,9 +66,10 @@ TEST(EhlFits, TendsToHertzAndIncreasesWithM) {
 }
 
 TEST(EhlFits, FilmConsistentWithNijenbanning) {
-    // With near-Hertzian pressure 1 - Delta_inf ~ Hc in Hertzian units (NOTES.md 3); the fits were made
-    // with Roelands + Dowson-Higginson, which gives films 10-20 % thinner than the Barus/incompressible
-    // Nijenbanning formula. Independent check: the ratio lies in [0.65, 1.0].
+    // With near-Hertzian pressure 1 - Delta_inf ~ Hc in Hertzian units (docs/physics_conventions.md,
+    // Validation formulas); the fits were made with Roelands + Dowson-Higginson, which gives films 10-20 %
+    // thinner than the Barus/incompressible Nijenbanning formula. Independent check: the ratio lies in
+    // [0.65, 1.0].
     for (double M : {50.0, 200.0, 1000.0}) {
         for (double L : {5.0, 10.0}) {
             const double hc = nijenbanning_central_film(M, L, 1.0) * moes_to_hertz_film_factor(M, 1.0);

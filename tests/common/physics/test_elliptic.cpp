@@ -1,5 +1,5 @@
-#include "common/physics/elliptic.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/elliptic.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -31,7 +31,7 @@ TEST(Elliptic, MatchesStdWithModulusConvention) {
 }
 
 TEST(Elliptic, RadiiRatioReferenceValues) {
-    // NOTES.md 1: kappa = 0.22 -> D = 0.0983994; kappa = 0.05 -> D = 0.0085001
+    // docs/physics_conventions.md, Conventions: kappa = 0.22 -> D = 0.0983994; kappa = 0.05 -> D = 0.0085001
     EXPECT_NEAR(radii_ratio_from_ellipticity(0.22), 0.0983994, 5e-8);
     EXPECT_NEAR(radii_ratio_from_ellipticity(0.05), 0.0085001, 5e-8);
     EXPECT_DOUBLE_EQ(radii_ratio_from_ellipticity(1.0), 1.0);

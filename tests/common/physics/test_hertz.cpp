@@ -33,7 +33,7 @@ TEST(Hertz, CircularClosedForm) {
     EXPECT_NEAR(c.b, a_ref, 1e-12 * a_ref);
     EXPECT_NEAR(c.approach, delta_ref, 1e-12 * delta_ref);
     EXPECT_NEAR(c.p_h, p0_ref, 1e-9 * p0_ref);
-    // p_h = E' a/(4 R E) (NOTES.md)
+    // p_h = E' a/(4 R E) (docs/physics_conventions.md, Conventions)
     EXPECT_NEAR(c.p_h, e_steel * c.a / (4.0 * g.R * g.E), 1e-9 * p0_ref);
     // Numbers: a = 0.187826 mm, delta = 3.52785 um, p0 = 1.35342 GPa
     EXPECT_NEAR(c.a, 1.87826e-4, 1e-9);
@@ -42,7 +42,8 @@ TEST(Hertz, CircularClosedForm) {
 }
 
 TEST(Hertz, EllipticalKappaFromRadii) {
-    // Rx/Ry = 0.0983994 is kappa = 0.22 (NOTES.md); check a and b against the closed-form semi-axes.
+    // Rx/Ry = 0.0983994 is kappa = 0.22 (docs/physics_conventions.md, Conventions); check a and b against the
+    // closed-form semi-axes.
     const double Rx = 2e-3;
     const double Ry = Rx / 0.0983994;
     const HertzGeometry g = hertz_geometry(Rx, Ry, e_steel);

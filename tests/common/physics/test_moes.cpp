@@ -26,7 +26,8 @@ TEST(Moes, DimensionalRoundTrip) {
 }
 
 TEST(Moes, SixTwoZeroTwoRange) {
-    // NOTES.md 4: a 6202 at 12000 rpm and ~25-40 N per ball has M of a few tens and L ~ 17.
+    // docs/physics_conventions.md, Reference bearing 6202: a 6202 at 12000 rpm and ~25-40 N per ball has M of
+    // a few tens and L ~ 17.
     const MoesParameters m = moes_parameters(30.0, e_steel, 2.32e-3, eta0, alpha, 14.9);
     EXPECT_GT(m.M, 20.0);
     EXPECT_LT(m.M, 100.0);
@@ -35,7 +36,7 @@ TEST(Moes, SixTwoZeroTwoRange) {
 
 TEST(Moes, FootnoteMatchesDirectDefinitions) {
     // alpha_bar = alpha p_h and lambda of eq 2 computed from the dimensional contact must equal the
-    // footnote formulas in (M, L, kappa) (NOTES.md: checked to 1e-12).
+    // footnote formulas in (M, L, kappa) (docs/physics_conventions.md, Conventions: checked to 1e-12).
     for (double ratio : {1.0, 0.5, 0.0983994, 0.0085001}) {
         const double Rx = 2e-3;
         const HertzGeometry g = hertz_geometry(Rx, Rx / ratio, e_steel);
@@ -51,7 +52,8 @@ TEST(Moes, FootnoteMatchesDirectDefinitions) {
 
 TEST(Moes, OmegaGivesUnitDryPeriod) {
     // Linearised dry contact: k = 3f/(2c). Period t = 2 pi sqrt(m/k), T = t u_s/(2a).
-    // With Omega = 2 pi/sqrt(1.5) = 5.13 the dimensionless period is 1 (NOTES.md 1).
+    // With Omega = 2 pi/sqrt(1.5) = 5.13 the dimensionless period is 1 (docs/physics_conventions.md,
+    // Conventions).
     const HertzGeometry g = hertz_geometry(2.3e-3, 3.0e-2, e_steel);
     const double f = 40.0;
     const double mass = 8.6e-4;
@@ -78,7 +80,7 @@ TEST(Moes, DampingScalingFromEquationOfMotion) {
 }
 
 TEST(Moes, FilmConversionCircular) {
-    // NOTES.md 3: kappa = 1 gives H_hertz = 0.7631 M^(-2/3) H_moes.
+    // docs/physics_conventions.md, Validation formulas: kappa = 1 gives H_hertz = 0.7631 M^(-2/3) H_moes.
     for (double M : {10.0, 200.0, 5000.0})
         EXPECT_NEAR(moes_to_hertz_film_factor(M, 1.0), 0.7631 * std::pow(M, -2.0 / 3.0),
                     1e-4 * std::pow(M, -2.0 / 3.0));

@@ -1,12 +1,12 @@
+#include "common/core/error.hpp"
+#include "common/io/hdf5_file.hpp"
+#include "common/io/output.hpp"
 #include "common/physics/contact_law.hpp"
 #include "common/physics/ehl_fits.hpp"
 #include "common/physics/ehl_spring.hpp"
-#include "common/table/ehl_table.hpp"
-#include "common/core/error.hpp"
-#include "common/io/hdf5_file.hpp"
-#include "common/table/interpolation.hpp"
 #include "common/physics/moes.hpp"
-#include "common/io/output.hpp"
+#include "common/table/ehl_table.hpp"
+#include "common/table/interpolation.hpp"
 #include "common/table/table_contact_law.hpp"
 #include "common/table/table_impedance.hpp"
 #include "common/table/table_interpolator.hpp"
@@ -223,7 +223,7 @@ TEST(TableField, ExactAtNodesAndAccurateBetween) {
             }
         }
     }
-    // Issue 5 target: within 0.005 of the underlying solution between nodes. Measured: 0.0028 abs,
+    // Target: within 0.005 of the underlying solution between nodes. Measured: 0.0028 abs,
     // 0.8 % of 1 - Delta (L-interpolation of q(L) near L = 0, amplified by ln M at the top of the table).
     EXPECT_LT(worst_rel, 0.01);
     EXPECT_LT(worst_abs, 0.005);
@@ -392,11 +392,18 @@ TEST(TableContactLaw, EllipticalSpringMatchesDirectInversion) {
     }
 }
 
-TEST(TableContactLaw, DampingFromTheTableElseEq11AndSaysWhich) {
-    // Damping section valid only at kappa = 1 for M in [20, 600] (every L), C = 2 x eq 11 so that table
-    // values and the eq 11 fallback are told apart; M = 100 at kappa = 1, L = 5 is a failed case (bridged).
-    const double ep = 2.2637e11;
-    const Lubricant oil{0.1, 1e-8};
+namespace {
+
+const double ep_steel = 2.2637e11;      ///< E' of the damping tests [Pa]
+const Lubricant damping_oil{0.1, 1e-8}; ///< eta0 [Pa s], alpha [1/Pa] of the damping tests
+/// Flags that describe where a damping value came from.
+const unsigned damping_bits = contact_flag_damping_fallback | contact_flag_damping_tail |
+                              contact_flag_damping_gap | contact_flag_damping_noncircular;
+
+/// fit_table(31) with a damping section valid only at kappa = 1 (the last kappa) for M in [20, 600] (every
+/// L), C = 2 x eq 11 so that table values and the eq 11 fallback are told apart; the case near M = 100 at
+/// L = 5 is flagged (bridged by the interpolation). gap: its table index (0 if there is none).
+EhlTable table_with_circular_damping(std::size_t& gap) {
     EhlTable t = fit_table(31);
     TableDamping d;
     d.omega = 5.13;
@@ -405,7 +412,6 @@ TEST(TableContactLaw, DampingFromTheTableElseEq11AndSaysWhich) {
     d.numerical_error.assign(t.size(), 0.0);
     d.fit_rms.assign(t.size(), 0.0);
     const std::size_t ik1 = t.kappa().size() - 1;
-    ASSERT_EQ(t.kappa()[ik1], 1.0);
     for (std::size_t iL = 0; iL < t.L().size(); ++iL)
         for (std::size_t iM = 0; iM < t.M().size(); ++iM) {
             const double M = t.M()[iM];
@@ -414,18 +420,24 @@ TEST(TableContactLaw, DampingFromTheTableElseEq11AndSaysWhich) {
             d.C[i] = 2.0 * damping_fit(M, t.L()[iL], MRange::power_law).value;
             d.status[i] = 0;
         }
-    std::size_t gap = 0;
+    gap = 0;
     for (std::size_t iM = 0; iM < t.M().size(); ++iM)
         if (t.M()[iM] > 80.0 && t.M()[iM] < 130.0) gap = t.index(ik1, 3, iM); // L = 5
-    ASSERT_NE(gap, 0u);
-    d.status[gap] = static_cast<std::int32_t>(table::CaseStatus::flagged);
+    if (gap != 0) d.status[gap] = static_cast<std::int32_t>(table::CaseStatus::flagged);
     t.damping = d;
-    auto src = std::make_shared<const EhlTableSource>(t);
-    const unsigned damping_bits = contact_flag_damping_fallback | contact_flag_damping_tail |
-                                  contact_flag_damping_gap | contact_flag_damping_noncircular;
+    return t;
+}
 
-    const HertzGeometry gc = hertz_geometry(2.3e-3, 2.3e-3, ep);
-    const TableContactLaw circ(gc, oil, src, TableContactLaw::Damping::table);
+} // namespace
+
+TEST(TableContactLaw, DampingFromTheTableInsideAndBeyondItsMRangeAndAcrossAGap) {
+    std::size_t gap = 0;
+    const EhlTable t = table_with_circular_damping(gap);
+    ASSERT_EQ(t.kappa().back(), 1.0);
+    ASSERT_NE(gap, 0u);
+    auto src = std::make_shared<const EhlTableSource>(t);
+    const HertzGeometry gc = hertz_geometry(2.3e-3, 2.3e-3, ep_steel);
+    const TableContactLaw circ(gc, damping_oil, src, TableContactLaw::Damping::table);
     struct Case {
         double load, u_s;
         double M_lo, M_hi; ///< expected M bracket
@@ -448,22 +460,26 @@ TEST(TableContactLaw, DampingFromTheTableElseEq11AndSaysWhich) {
             << r.M << " " << r.L;
     }
     // The bridged case: near M = 100 on the L = 5 line.
-    {
-        const MoesParameters unit = moes_parameters(1.0, ep, gc.Rx, oil.eta0, oil.alpha, 1.0);
-        const double u_s = std::pow(5.0 / unit.L, 4.0); // L ~ u_s^(1/4): L = 5
-        const MoesParameters m1 = moes_parameters(1.0, ep, gc.Rx, oil.eta0, oil.alpha, u_s);
-        ASSERT_NEAR(m1.L, 5.0, 1e-9);
-        const double M_gap = t.M()[gap % t.M().size()];
-        const double delta = circ.approach_from_load(M_gap / m1.M, u_s);
-        const ContactResponse r = circ.evaluate(delta, 0.0, u_s);
-        ASSERT_NEAR(r.M, M_gap, 1e-6 * M_gap);
-        EXPECT_EQ(r.flags & damping_bits, contact_flag_damping_gap) << describe_contact_flags(r.flags);
-        const double C = 2.0 * damping_fit(r.M, r.L, MRange::power_law).value;
-        EXPECT_NEAR(r.damping, damping_dimensional(gc, r.force, u_s, C), 0.01 * r.damping);
-    }
+    const MoesParameters unit =
+        moes_parameters(1.0, ep_steel, gc.Rx, damping_oil.eta0, damping_oil.alpha, 1.0);
+    const double u_s = std::pow(5.0 / unit.L, 4.0); // L ~ u_s^(1/4): L = 5
+    const MoesParameters m1 = moes_parameters(1.0, ep_steel, gc.Rx, damping_oil.eta0, damping_oil.alpha, u_s);
+    ASSERT_NEAR(m1.L, 5.0, 1e-9);
+    const double M_gap = t.M()[gap % t.M().size()];
+    const double delta = circ.approach_from_load(M_gap / m1.M, u_s);
+    const ContactResponse r = circ.evaluate(delta, 0.0, u_s);
+    ASSERT_NEAR(r.M, M_gap, 1e-6 * M_gap);
+    EXPECT_EQ(r.flags & damping_bits, contact_flag_damping_gap) << describe_contact_flags(r.flags);
+    const double C = 2.0 * damping_fit(r.M, r.L, MRange::power_law).value;
+    EXPECT_NEAR(r.damping, damping_dimensional(gc, r.force, u_s, C), 0.01 * r.damping);
+}
+
+TEST(TableContactLaw, DampingElseEq11AndSaysWhich) {
+    std::size_t gap = 0;
+    auto src = std::make_shared<const EhlTableSource>(table_with_circular_damping(gap));
     // Elliptical contact (kappa ~ 0.1): no damping line there, so eq 11, flagged as a fallback.
-    const HertzGeometry ge = hertz_geometry(2.3e-3, 7.7e-2, ep);
-    const TableContactLaw ell(ge, oil, src, TableContactLaw::Damping::table);
+    const HertzGeometry ge = hertz_geometry(2.3e-3, 7.7e-2, ep_steel);
+    const TableContactLaw ell(ge, damping_oil, src, TableContactLaw::Damping::table);
     const ContactResponse r = ell.evaluate(ell.approach_from_load(40.0, 5.0), 0.0, 5.0);
     EXPECT_EQ(r.flags & damping_bits, contact_flag_damping_fallback | contact_flag_damping_noncircular)
         << describe_contact_flags(r.flags);
@@ -472,7 +488,8 @@ TEST(TableContactLaw, DampingFromTheTableElseEq11AndSaysWhich) {
                 1e-9 * r.damping);
     EXPECT_NE(describe_contact_flags(r.flags).find("no valid table value"), std::string::npos);
     // Damping::eq11 never consults the table and raises no fallback flag.
-    const TableContactLaw circ11(gc, oil, src, TableContactLaw::Damping::eq11);
+    const HertzGeometry gc = hertz_geometry(2.3e-3, 2.3e-3, ep_steel);
+    const TableContactLaw circ11(gc, damping_oil, src, TableContactLaw::Damping::eq11);
     const ContactResponse r11 = circ11.evaluate(circ11.approach_from_load(40.0, 5.0), 0.0, 5.0);
     EXPECT_EQ(r11.flags & damping_bits, 0u);
     EXPECT_NEAR(r11.damping,
@@ -545,7 +562,7 @@ TEST(TableImpedance, InterpolatesNodesExactlyAndLinearlyInW) {
     EXPECT_FALSE(f.covers(25.0, 8.0, 0.136));  // below the computed M range (26.3-549): no tail
     EXPECT_FALSE(f.covers(700.0, 8.0, 0.136)); // above it
     EXPECT_FALSE(f.covers(77.0, 3.0, 0.136));  // the L = 2.5 line has no impedance
-    EXPECT_FALSE(f.covers(77.0, 8.0, 0.5));   // nor kappa 0.368 / 0.607
+    EXPECT_FALSE(f.covers(77.0, 8.0, 0.5));    // nor kappa 0.368 / 0.607
     EXPECT_THROW(f.evaluate(77.0, 8.0, 0.5, 1.0), Error);
     EXPECT_THROW(f.evaluate(77.0, 8.0, 0.136, -1.0), Error);
     EXPECT_THROW(ImpedanceField{fit_table()}, Error); // no section

@@ -1,8 +1,8 @@
-// Steady EHL solver (issue 3) at coarse grids: dry limit, grid convergence, published references,
+// Steady EHL solver at coarse grids: dry limit, grid convergence, published references,
 // status reporting. The 257^2 validation runs are in scripts/ehl_validate.sh.
+#include "common/core/error.hpp"
 #include "common/physics/ehl_fits.hpp"
 #include "common/physics/elliptic.hpp"
-#include "common/core/error.hpp"
 #include "common/physics/film_formulas.hpp"
 #include "common/physics/moes.hpp"
 #include "ehl_tables/steady/steady_solver.hpp"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Damping section of the sweep (issue 6; CTest label mpi): a tiny table with [damping] computed on 1 rank,
+# Damping section of the sweep (CTest label mpi): a tiny table with [damping] computed on 1 rank,
 # then killed (SIGKILL) after its two damping jobs and resumed on 2 MPI ranks; both tables must hold identical
 # stiffness and damping results (C, status, numerical_error, fit_rms). A stiffness-only config must keep the
 # journal fingerprint of earlier versions (the [damping] section is left out of it when disabled); damping

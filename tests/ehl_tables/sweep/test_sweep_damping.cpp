@@ -1,8 +1,8 @@
-// The damping section of the table sweep (issue 6): [damping] config keys, damping jobs, their journal
+// The damping section of the table sweep: [damping] config keys, damping jobs, their journal
 // records and the /damping/* part of the assembled table. (The transient runs themselves:
 // test_ehl_transient.)
-#include "common/physics/contact_law.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/contact_law.hpp"
 #include "common/table/table_interpolator.hpp"
 #include "common/table/table_schema.hpp"
 #include "ehl_tables/sweep/sweep_config.hpp"
@@ -258,13 +258,11 @@ TEST(SweepDamping, StiffnessFromAFinishedTableIsReproducedExactly) {
     }
 }
 
-TEST(SweepDamping, DampingFromATableReusesOnlyMatchingJobs) {
-    // `ehl_tables sweep --damping-from`: a sweep that adds kappa values to a damping section takes the jobs
-    // the table holds (values, status, failure reasons exactly) and computes only the new ones; a table whose
-    // damping runs used other settings gives none, naming the differing key
-    const SweepConfig one = parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [1.0]\n", "s");
+namespace {
+/// Records of every job of `cfg` without solver runs; the damping job at (iM 0, iL 1) failed with a reason.
+std::vector<CaseRecord> synthetic_records(const SweepConfig& cfg) {
     std::vector<CaseRecord> recs;
-    for (const CaseSpec& j : enumerate_cases(one)) {
+    for (const CaseSpec& j : enumerate_cases(cfg)) {
         CaseRecord r;
         r.spec = j;
         r.status = 0;
@@ -283,6 +281,16 @@ TEST(SweepDamping, DampingFromATableReusesOnlyMatchingJobs) {
         }
         recs.push_back(r);
     }
+    return recs;
+}
+} // namespace
+
+TEST(SweepDamping, DampingFromATableReusesOnlyMatchingJobs) {
+    // `ehl_tables sweep --damping-from`: a sweep that adds kappa values to a damping section takes the jobs
+    // the table holds (values, status, failure reasons exactly) and computes only the new ones; a table whose
+    // damping runs used other settings gives none, naming the differing key
+    const SweepConfig one = parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [1.0]\n", "s");
+    const std::vector<CaseRecord> recs = synthetic_records(one);
     const common::EhlTable original = assemble_table(one, recs);
     const SweepConfig two = parse_sweep_config(axes + "[damping]\nenabled = true\nkappa = [0.5, 1.0]\n", "s");
     const DampingReuse reuse = damping_records_from_table(two, original, "t.h5");

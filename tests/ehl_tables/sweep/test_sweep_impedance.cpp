@@ -2,8 +2,8 @@
 // (kappa, L, M, w), w = 0 the steady limit), their journal records, the /impedance/* part of the assembled
 // table and its interpolation (common/table_impedance); with [damping] too: the fingerprint, resume and the
 // reuse of each kind of job by its own settings. The forced runs themselves: test_contact_impedance.
-#include "common/physics/contact_law.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/contact_law.hpp"
 #include "common/table/table_impedance.hpp"
 #include "common/table/table_schema.hpp"
 #include "ehl_tables/impedance/contact_impedance.hpp"
@@ -121,6 +121,36 @@ TEST(SweepImpedance, JournalRecordRoundTrip) {
     EXPECT_EQ(back.fit_rms, r.fit_rms);
 }
 
+namespace {
+/// --impedance-from: the jobs of the finished table `back` (of config c, from `records`) are reused by
+/// (case, w); other forced-run settings reuse none, other axes are refused.
+void expect_jobs_reused_by_case_and_w(const SweepConfig& c, const common::EhlTable& back,
+                                      const std::vector<CaseRecord>& records) {
+    const std::string cfg_text =
+        "[axes]\nM = [10.0, 20.0]\nL = [2.5, 10.0]\nkappa = [1.0]\n[solver]\ngrid = 33\n"
+        "[impedance]\nenabled = true\nkappa = [1.0]\n";
+    const ImpedanceReuse same = impedance_records_from_table(c, back, "t.h5");
+    EXPECT_TRUE(same.not_reused.empty()) << same.not_reused;
+    ASSERT_EQ(same.records.size(), 8u);
+    for (std::size_t i = 0; i < 8; ++i) {
+        EXPECT_EQ(same.records[i].spec.index, records[i].spec.index);
+        EXPECT_EQ(same.records[i].k, records[i].k);
+        EXPECT_EQ(same.records[i].C, records[i].C);
+    }
+    const ImpedanceReuse more = impedance_records_from_table(
+        parse_sweep_config(cfg_text + "w = [1.0, 2.0, 3.0]\n", "s"), back, "t.h5");
+    ASSERT_EQ(more.records.size(), 8u); // w = 0 and 2 of the four cases; w = 1 and 3 are new jobs
+    for (const CaseRecord& r : more.records)
+        EXPECT_TRUE(r.spec.w == 0.0 || r.spec.w == 2.0) << r.spec.w;
+    const ImpedanceReuse other = impedance_records_from_table(
+        parse_sweep_config(cfg_text + "w = [2.0]\namplitude = 0.01\n", "s"), back, "t.h5");
+    EXPECT_TRUE(other.records.empty());
+    EXPECT_NE(other.not_reused.find("impedance.amplitude"), std::string::npos);
+    EXPECT_THROW(impedance_records_from_table(parse_sweep_config(axes + section, "s"), back, "t.h5"),
+                 common::Error); // other axes
+}
+} // namespace
+
 TEST(SweepImpedance, JobsEqualTheDirectMeasurementAndFillTheTable) {
     // Four cases (kappa 1, L 2.5 and 10, M 10 and 20) on 33^2 at w = 0 (steady limit) and w = 2.
     const SweepConfig c =
@@ -178,30 +208,7 @@ TEST(SweepImpedance, JobsEqualTheDirectMeasurementAndFillTheTable) {
     EXPECT_NEAR(s.C, r2.C, 1e-12 * r2.C);
     EXPECT_NEAR(f.evaluate(20.0, 10.0, 1.0, 1.0).k_ratio, 0.5 * (1.0 + r2.k / r0.k), 1e-12);
     EXPECT_TRUE(f.evaluate(20.0, 10.0, 1.0, 5.0).flags & common::contact_flag_impedance_w_clamped);
-    // --impedance-from: the finished table's jobs are reused by (case, w); other forced-run settings: none
-    const std::string cfg_text =
-        "[axes]\nM = [10.0, 20.0]\nL = [2.5, 10.0]\nkappa = [1.0]\n[solver]\ngrid = 33\n"
-        "[impedance]\nenabled = true\nkappa = [1.0]\n";
-    const ImpedanceReuse same = impedance_records_from_table(c, back, "t.h5");
-    EXPECT_TRUE(same.not_reused.empty()) << same.not_reused;
-    ASSERT_EQ(same.records.size(), 8u);
-    for (std::size_t i = 0; i < 8; ++i) {
-        EXPECT_EQ(same.records[i].spec.index, records[i].spec.index);
-        EXPECT_EQ(same.records[i].k, records[i].k);
-        EXPECT_EQ(same.records[i].C, records[i].C);
-    }
-    const ImpedanceReuse more = impedance_records_from_table(
-        parse_sweep_config(cfg_text + "w = [1.0, 2.0, 3.0]\n", "s"), back, "t.h5");
-    ASSERT_EQ(more.records.size(), 8u); // w = 0 and 2 of the four cases; w = 1 and 3 are new jobs
-    for (const CaseRecord& r : more.records)
-        EXPECT_TRUE(r.spec.w == 0.0 || r.spec.w == 2.0) << r.spec.w;
-    const ImpedanceReuse other = impedance_records_from_table(
-        parse_sweep_config(cfg_text + "w = [2.0]\namplitude = 0.01\n", "s"), back, "t.h5");
-    EXPECT_TRUE(other.records.empty());
-    EXPECT_NE(other.not_reused.find("impedance.amplitude"), std::string::npos);
-    EXPECT_THROW(impedance_records_from_table(parse_sweep_config(axes + section, "s"), back, "t.h5"),
-                 common::Error); // other axes
-
+    expect_jobs_reused_by_case_and_w(c, back, records);
     EXPECT_FALSE(f.covers(20.0, 12.0, 1.0)); // outside the L axis
     EXPECT_THROW(f.evaluate(20.0, 12.0, 1.0, 1.0), common::Error);
 }
@@ -308,33 +315,43 @@ TEST(SweepImpedance, ResumeWithBothSectionsRefusesAChangedConfig) {
     EXPECT_THROW(SweepJournal::create(table, parse_sweep_config(both, "s")), common::Error); // it exists
 }
 
-TEST(SweepImpedance, TableWithBothSectionsSeedsEachKindByItsOwnSettings) {
-    // A table of the config with both sections from synthetic records (no solver runs), written and read
-    // back.
+/// A table of the config with both sections from synthetic records (no solver runs), written and read back,
+/// and the configs of changed_variants().
+class SweepBothSections : public ::testing::Test {
+protected:
+    void SetUp() override {
+        for (const CaseSpec& j : enumerate_cases(c)) {
+            CaseRecord r;
+            r.spec = j;
+            r.status = 0;
+            r.attempts = 1;
+            r.delta_inf = 0.5 + 0.001 * static_cast<double>(j.table_index);
+            r.hc = r.hmin = r.pmax = 0.5;
+            r.k = 1.0 + 0.01 * static_cast<double>(j.index);
+            r.C = 0.1 / (1.0 + static_cast<double>(j.index));
+            records.push_back(r);
+        }
+        // one directory per test: ctest runs the tests of the fixture in parallel processes
+        const fs::path path = fresh(std::string("both_sections_") +
+                                    ::testing::UnitTest::GetInstance()->current_test_info()->name()) /
+                              "t.h5";
+        assemble_table(c, records).write(path);
+        tab = common::EhlTable::read(path);
+        ASSERT_TRUE(tab.damping);
+        ASSERT_TRUE(tab.impedance);
+        EXPECT_EQ(tab.meta.sweep_config, c.effective_toml);
+        for (const auto& [name, text] : changed_variants())
+            v.emplace(name, parse_sweep_config(text, "s"));
+    }
+
     const SweepConfig c = parse_sweep_config(both, "s");
     std::vector<CaseRecord> records;
-    for (const CaseSpec& j : enumerate_cases(c)) {
-        CaseRecord r;
-        r.spec = j;
-        r.status = 0;
-        r.attempts = 1;
-        r.delta_inf = 0.5 + 0.001 * static_cast<double>(j.table_index);
-        r.hc = r.hmin = r.pmax = 0.5;
-        r.k = 1.0 + 0.01 * static_cast<double>(j.index);
-        r.C = 0.1 / (1.0 + static_cast<double>(j.index));
-        records.push_back(r);
-    }
-    const fs::path path = fresh("both_sections") / "t.h5";
-    assemble_table(c, records).write(path);
-    const common::EhlTable tab = common::EhlTable::read(path);
-    ASSERT_TRUE(tab.damping);
-    ASSERT_TRUE(tab.impedance);
-    EXPECT_EQ(tab.meta.sweep_config, c.effective_toml);
+    common::EhlTable tab;
     std::map<std::string, SweepConfig> v;
-    for (const auto& [name, text] : changed_variants())
-        v.emplace(name, parse_sweep_config(text, "s"));
+};
 
-    // stiffness: taken for every variant of the optional sections, refused for other solver settings
+TEST_F(SweepBothSections, StiffnessIsTakenForEveryVariantOfTheOptionalSections) {
+    // refused only for other solver settings
     for (const auto& [name, cfg] : v) {
         if (name == "solver.grid") {
             EXPECT_THROW(stiffness_records_from_table(cfg, tab, "t.h5"), common::Error);
@@ -347,8 +364,10 @@ TEST(SweepImpedance, TableWithBothSectionsSeedsEachKindByItsOwnSettings) {
     }
     EXPECT_EQ(stiffness_records_from_table(parse_sweep_config(axes, "s"), tab, "t.h5").size(),
               c.stiffness_cases());
+}
 
-    // damping jobs: impedance settings do not concern them; a damping run setting does
+TEST_F(SweepBothSections, DampingJobsAreTakenByTheirOwnSettings) {
+    // impedance settings do not concern them; a damping run setting does
     EXPECT_EQ(damping_run_settings_difference(c.effective_toml, v.at("impedance.amplitude").effective_toml),
               "");
     EXPECT_EQ(damping_run_settings_difference(c.effective_toml, v.at("impedance.fit_periods").effective_toml),
@@ -368,8 +387,10 @@ TEST(SweepImpedance, TableWithBothSectionsSeedsEachKindByItsOwnSettings) {
     const DampingReuse t_end = damping_records_from_table(v.at("damping.t_end"), tab, "t.h5");
     EXPECT_TRUE(t_end.records.empty());
     EXPECT_NE(t_end.not_reused.find("damping.t_end"), std::string::npos) << t_end.not_reused;
+}
 
-    // impedance jobs: damping settings do not concern them; the forced-run settings do
+TEST_F(SweepBothSections, ImpedanceJobsAreTakenByTheirOwnSettings) {
+    // damping settings do not concern them; the forced-run settings do
     for (const char* name : {"damping.omega", "damping.t_end", "damping.M_max", "damping disabled"}) {
         const ImpedanceReuse z = impedance_records_from_table(v.at(name), tab, "t.h5");
         EXPECT_EQ(z.not_reused, "") << name;

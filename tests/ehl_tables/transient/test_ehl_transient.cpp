@@ -1,9 +1,9 @@
-// Transient EHL with the ball's equation of motion and the damping fit (issue 6), on coarse grids.
+// Transient EHL with the ball's equation of motion and the damping fit, on coarse grids.
 // The 129^2 / 257^2 validation runs (Figures 6-8, Richardson estimates) are in
 // scripts/ehl_damping_validate.sh.
+#include "common/core/error.hpp"
 #include "common/physics/contact_law.hpp"
 #include "common/physics/ehl_fits.hpp"
-#include "common/core/error.hpp"
 #include "ehl_tables/transient/damping_fit.hpp"
 #include "ehl_tables/transient/transient_solver.hpp"
 
@@ -67,7 +67,7 @@ TEST(EhlTransient, InvalidInputIsAnErrorNamingTheField) {
     EXPECT_THROW(validate(p), common::Error);
     p = coarse_case(5.13, 1.0);
     p.steady.grid = 100;
-    EXPECT_THROW(run_transient(p), common::Error);
+    EXPECT_THROW(run_ehl_transient(p), common::Error);
 }
 
 TEST(EhlTransient, SteadySolutionIsAFixedPoint) {
@@ -77,7 +77,7 @@ TEST(EhlTransient, SteadySolutionIsAFixedPoint) {
     p.lift = 0.0;
     p.tol_force = p.tol_force_steady = 1e-6; // tighter than the defaults: the bounds below are set by them
     p.tol_residual_steady = 5e-6;
-    const TransientResult r = run_transient(p);
+    const EhlTransientResult r = run_ehl_transient(p);
     ASSERT_TRUE(r.converged) << r.reason;
     ASSERT_EQ(r.steps, 11);
     double dmax = 0.0, fmax = 0.0, hmax = 0.0;
@@ -148,10 +148,10 @@ TEST(EhlTransient, SecondOrderInTime) {
     // lift release at Omega = 5.13 on 65^2, dT = 0.1, 0.05, 0.025 to T = 1: the differences of the Delta and
     // force histories (at the common time levels) shrink by ~4 per halving
     TransientProblem p = coarse_case(5.13, 1.0);
-    std::vector<TransientResult> r;
+    std::vector<EhlTransientResult> r;
     for (double dt : {0.1, 0.05, 0.025}) {
         p.dt = dt;
-        r.push_back(run_transient(p));
+        r.push_back(run_ehl_transient(p));
         ASSERT_TRUE(r.back().converged) << r.back().reason;
     }
     double dD[2] = {0, 0}, dF[2] = {0, 0};
@@ -182,7 +182,7 @@ TEST(EhlTransient, StiffFirstStepConvergesWithHeavilyDampedRepeat) {
     p.omega = 5.130199320647456;
     p.dt = 0.025409450214721938;
     p.t_end = 0.06;
-    const TransientResult r = run_transient(p);
+    const EhlTransientResult r = run_ehl_transient(p);
     std::printf("kappa = 0.15, M = 45.7, L = 0: %d steps, %d relaxation repeats, %d unconverged\n", r.steps,
                 r.relax_fallbacks, r.unconverged_steps);
     EXPECT_TRUE(r.converged) << r.reason;
