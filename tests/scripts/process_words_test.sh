@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The repository speaks of itself only (CTest label unit): no file may cite an issue or item by number, a
-# numbered rule of design or the notes file kept outside the repository, since a user who clones the
-# project cannot open any of them. Searches every tracked file with git grep (binary files included), or,
-# when the source tree is not a git checkout, every file under it with grep -r (build/ and .git/ left out);
-# the pages docs/history* and this script are not searched. Fails listing the hits as path:line:text.
+# The repository speaks of itself only (CTest label unit): no file may cite an issue or item by number
+# (in any letter case), a numbered rule of design or the notes file kept outside the repository, since a
+# user who clones the project cannot open any of them. Searches every tracked file with git grep (binary
+# files included), or, when the source tree is not a git checkout, every file under it with grep -r (build/
+# and .git/ left out); the pages docs/history* and this script are not searched. Fails listing the hits.
 # usage: process_words_test.sh [source dir]   (default: the tree holding this script)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -16,30 +16,30 @@ fail() { echo "FAIL process_words_test: $*" >&2; exit 1; }
 [ -f "$src/CMakeLists.txt" ] && [ -f "$src/$self" ] || fail "$src is not the project's source tree"
 # the pattern must catch what it is meant to catch, and not the words alone
 n=7 rule=rule md=md
-for s in "see issue $n" "item $n of the list" "design $rule $n" "as in NOTES.$md"; do
-    grep -qE -- "$pattern" <<< "$s" || fail "the pattern misses '$s'"
+for s in "see issue $n" "Issue $n: the target" "item $n of the list" "design $rule $n" "as in NOTES.$md"; do
+    grep -qiE -- "$pattern" <<< "$s" || fail "the pattern misses '$s'"
 done
 for s in "an open issue" "items of a list" "a design choice" "the notes of a page" "NOTES_md"; do
-    ! grep -qE -- "$pattern" <<< "$s" || fail "the pattern flags '$s'"
+    ! grep -qiE -- "$pattern" <<< "$s" || fail "the pattern flags '$s'"
 done
 
 cd "$src"
 if [ -e .git ] && command -v git > /dev/null && git rev-parse --is-inside-work-tree > /dev/null 2>&1; then
     how="git grep over the tracked files"
     rc=0
-    hits="$(git -c color.grep=false -c core.quotePath=false grep -nE -- "$pattern" -- . \
+    hits="$(git -c color.grep=false -c core.quotePath=false grep -niE -- "$pattern" -- . \
         ':(exclude,glob)docs/history*' ':(exclude,glob)docs/history*/**' ":(exclude)$self")" || rc=$?
 else
     how="grep -r over the source tree (not a git checkout)"
     rc=0
-    files="$(grep -rlE --exclude-dir=.git --exclude-dir=build -- "$pattern" .)" || rc=$?
+    files="$(grep -rliE --exclude-dir=.git --exclude-dir=build -- "$pattern" .)" || rc=$?
     [ $rc -le 1 ] || fail "$how failed (exit code $rc)"
     files="$(sed 's|^\./||' <<< "$files" | grep -vE "^(docs/history|$self\$)" | sort || true)"
     hits=""
     while IFS= read -r f; do
         [ -n "$f" ] || continue
-        if grep -qIE -- "$pattern" "$f"; then
-            hits+="$(grep -nHIE -- "$pattern" "$f")"$'\n'
+        if grep -qiIE -- "$pattern" "$f"; then
+            hits+="$(grep -niHIE -- "$pattern" "$f")"$'\n'
         else
             hits+="Binary file $f matches"$'\n'
         fi
