@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bearing benchmark: wall and CPU time of the bearing_sim commands behind README's
+# Bearing benchmark: wall and CPU time of the bearing_sim commands behind docs/performance.md's
 # bearing timings, each run REPEATS times on the reference config:
 #   static          bearing_sim static (60 N, 0 rpm, table law; includes mesh + FE + CMS build)
 #   modes           bearing_sim modes (static equilibrium + eigen-analysis)

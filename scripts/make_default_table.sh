@@ -22,7 +22,7 @@
 # refined error estimate) 3336 s, 2 ranks; --add-damping of kappa = 0.22 and then 0.15 (78 jobs each, the
 # jobs already in the table reused) 2731 s and 3379 s; (2026-12-14) L = 15, 20 for those three (78 jobs)
 # 1530 s, kappa = 0.11, 0.075 at L 5-20 (damping.L_min, 130 jobs) 1929 s, kappa = 0.4, 0.05 at L 5-20 (130
-# jobs) 2194 s. (2026-12-17) the impedance section (96 cases x 6 w, 65^2) with --add-impedance: see README.
+# jobs) 2194 s. (2026-12-17) the impedance section (96 cases x 6 w, 65^2) with --add-impedance: see docs/contact_tables.md.
 # A full regeneration with the current config (572 damping jobs) takes about 4290 s + 4.2 h + the impedance.
 set -euo pipefail
 case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac

@@ -222,7 +222,7 @@ def main():
     if dw is not None:
         md.append("Ours with the static contact spring (the paper's model) and with the contacts' dynamic stiffness "
                   "k(w) at each mode's own frequency (`contact.stiffness = dynamic`, the table's impedance "
-                  "section; README, Figures 10-12).\n")
+                  "section; docs/paper_reproduction.md, Figures 10-12).\n")
         md.append("| mode | paper at 6000 rpm (read from Figure 10) | ours at 6000 rpm | ours at 12000 rpm "
                   "| ours, dynamic k(w), 6000 rpm | ours, dynamic k(w), 12000 rpm |\n|---|---|---|---|---|---|")
     else:

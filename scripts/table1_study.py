@@ -3,7 +3,7 @@
 result moves with the uncertain inputs (radial clearance, outer shoulder diameter, ball diameter).
 
 usage: scripts/table1_study.py [--sim build/release/bearing_sim/bearing_sim] [--config configs/6202.toml]
-Prints a Markdown table (used in README).
+Prints a Markdown table (used in docs/paper_reproduction.md).
 """
 import argparse
 import json

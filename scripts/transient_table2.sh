@@ -4,7 +4,7 @@
 # energy check of the undamped bearing. Measured, not tuned: the defaults of configs/6202.toml.
 #   1. 0.5 s at 200 kHz (the [transient] defaults): results/6202_table2/
 #   2. 11 s (0.5 s discarded), 2^19-sample segments (0.38 Hz), 1e-6 N: results/6202_table2_long/
-#      (resolves the out-of-plane flexural mode; the tilting mode stays unresolved, see README)
+#      (resolves the out-of-plane flexural mode; the tilting mode stays unresolved, see docs/bearing_transients.md)
 #   3. bench_transient energy: undamped, dry (0 rpm), 1e5 steps
 # usage: scripts/transient_table2.sh [build dir]   (default build/release; ~5 min on one core)
 set -euo pipefail

@@ -159,7 +159,8 @@ std::string h5_path(const std::string& group, const OutputField& f) {
     return group + "/" + f.h5_name();
 }
 
-void write_transient_attributes(common::h5::File& h, const BearingConfig& cfg, const BearingTransientResult& r) {
+void write_transient_attributes(common::h5::File& h, const BearingConfig& cfg,
+                                const BearingTransientResult& r) {
     using namespace field;
     write_provenance_attributes(h, cfg, "transient");
     h.set_attribute("/", contact_damping.name, to_string(cfg.contact.damping));
@@ -405,7 +406,8 @@ nlohmann::json transient_modes_json(const BearingTransientResult& r) {
     return j;
 }
 
-nlohmann::json transient_json(const BearingConfig& cfg, const BearingTransientResult& r, const fs::path& out) {
+nlohmann::json transient_json(const BearingConfig& cfg, const BearingTransientResult& r,
+                              const fs::path& out) {
     using namespace field;
     nlohmann::json j = json_header(cfg, "transient");
     const ContactNotes notes = bearing::contact_notes(r.statics.balls);

@@ -1,4 +1,4 @@
-// Outer-ring study program (not a CTest test): prints the numbers quoted in the report/README.
+// Outer-ring study program (not a CTest test): prints the numbers quoted in docs/bearing_model.md.
 //   1. slender ring vs thin-ring theory, 2. 6202 free-mode mesh convergence, 3. CMS vs full FE modes for
 //   several reduction sizes, 4. static point load CMS vs full, 5. build and raceway-map timings.
 // Usage: ring_study [--quick]

@@ -173,7 +173,7 @@ void print_help() {
         "of\n"
         "  EHL_BENCH_REPEATS solves: wall_s = wall-clock time, cpu_s = CPU time of the process (minimum of\n"
         "  each taken separately); growth_wall and growth_cpu = ratio to the previous (coarser) grid of\n"
-        "  wall_s and of cpu_s. README's performance table quotes wall_s and growth_wall.\n"
+        "  wall_s and of cpu_s. docs/performance.md quotes wall_s and growth_wall.\n"
         "  EHL_BENCH_REPEATS  timed runs after the cold one, integer in [1, 100] (default %d)\n"
         "  EHL_BENCH_MAXGRID  finest grid, 2^k + 1 in [65, 4097] (default %d)\n\n"
         "single solve: arguments (missing trailing ones take the default)\n"

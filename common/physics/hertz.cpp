@@ -1,7 +1,7 @@
 #include "common/physics/hertz.hpp"
 
-#include "common/physics/elliptic.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/elliptic.hpp"
 
 #include <cmath>
 #include <numbers>

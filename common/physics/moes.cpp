@@ -1,7 +1,7 @@
 #include "common/physics/moes.hpp"
 
-#include "common/physics/elliptic.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/elliptic.hpp"
 
 #include <cmath>
 #include <numbers>

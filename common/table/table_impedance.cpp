@@ -1,7 +1,7 @@
 #include "common/table/table_impedance.hpp"
 
-#include "common/physics/contact_law.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/contact_law.hpp"
 
 #include <algorithm>
 

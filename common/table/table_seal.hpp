@@ -1,6 +1,6 @@
 #pragma once
-/// Integrity seal of table files (common/table/table_schema.hpp: seal_block, seal_magic): written after the HDF5
-/// file is closed, verified before HDF5 opens it.
+/// Integrity seal of table files (common/table/table_schema.hpp: seal_block, seal_magic): written after the
+/// HDF5 file is closed, verified before HDF5 opens it.
 
 #include <filesystem>
 

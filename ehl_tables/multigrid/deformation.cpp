@@ -1,7 +1,7 @@
 #include "ehl_tables/multigrid/deformation.hpp"
 
-#include "common/physics/elliptic.hpp"
 #include "common/core/error.hpp"
+#include "common/physics/elliptic.hpp"
 
 #include <cmath>
 #include <cstring>

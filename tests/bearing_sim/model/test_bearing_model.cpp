@@ -155,7 +155,7 @@ TEST(BearingModel, Figure10To12TrendsAt6000rpm) {
     // Paper section 6.1: with EHL contacts the contact angle falls and the contact force rises
     // with speed; the axial mode drops below its dry frequency and the tilting mode rises above it.
     // (The paper also shows the radial and in-plane flexural modes rising; this model has them
-    // slightly below dry - see README, "Figure 10" - so they are not asserted here.)
+    // slightly below dry - see docs/paper_reproduction.md, "Figures 10-12" - so they are not asserted here.)
     const BearingConfig c = reference({"sweep.speed_min=0", "sweep.speed_max=6000", "sweep.points=3"});
     const auto ring = build_outer_ring(c);
     const SweepResult sw = run_speed_sweep(c, ring);
@@ -545,7 +545,7 @@ TEST(ModalDamping, SweepReportsTheModesDampingPerTrackedMode) {
 
 TEST(ModalDamping, TableTwoDampingFollowsTheContactApproaches) {
     // Why Table 2's tilting and out-of-plane flexural modes are almost undamped by normal contact dampers
-    // (README, Table 2), mode by mode: per unit modal amplitude (mass-normalised shape) their contacts'
+    // (docs/bearing_transients.md, Table 2), mode by mode: per unit modal amplitude (mass-normalised shape) their contacts'
     // approaches change 360 and 8 times less than in the axial mode (neither the balls nor the raceway move
     // along the contact normals), and zeta = c sum_j (d delta_j)^2 / (2 omega) with the approach changes
     // from the contact geometry (central differences of contact_approaches) equals the modal projection of

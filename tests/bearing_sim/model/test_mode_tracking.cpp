@@ -1,7 +1,7 @@
 #include "bearing_sim/analysis/bearing_analysis.hpp"
 #include "bearing_sim/config/bearing_config.hpp"
-#include "bearing_sim/model/mode_tracking.hpp"
 #include "bearing_sim/io/results_io.hpp"
+#include "bearing_sim/model/mode_tracking.hpp"
 #include "common/core/error.hpp"
 
 #include <Eigen/Eigenvalues>

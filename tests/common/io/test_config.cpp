@@ -1,5 +1,5 @@
-#include "common/io/config.hpp"
 #include "common/core/error.hpp"
+#include "common/io/config.hpp"
 
 #include <gtest/gtest.h>
 #include <string>

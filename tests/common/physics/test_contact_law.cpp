@@ -1,7 +1,7 @@
+#include "common/core/error.hpp"
 #include "common/physics/contact_law.hpp"
 #include "common/physics/ehl_spring.hpp"
 #include "common/physics/elliptic.hpp"
-#include "common/core/error.hpp"
 #include "common/physics/moes.hpp"
 
 #include <cmath>

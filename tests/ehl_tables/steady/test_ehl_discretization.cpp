@@ -1,9 +1,9 @@
 // Discretization (eqs 1, 3, 4) on tiny grids: hand-checkable operator values, load integral, band solver.
 #include "common/physics/elliptic.hpp"
 #include "common/physics/moes.hpp"
-#include "ehl_tables/steady/discretization.hpp"
 #include "ehl_tables/multigrid/grid_transfer.hpp"
 #include "ehl_tables/multigrid/relaxation.hpp"
+#include "ehl_tables/steady/discretization.hpp"
 
 #include <Eigen/LU>
 #include <cmath>

@@ -106,7 +106,7 @@ TEST(EhlSteady, CentralFilmMatchesNijenbanningBarus) {
     EXPECT_NEAR(hc / ref, 1.0, 0.05) << "hc_moes " << hc << " formula " << ref;
 }
 
-// The narrow contact of the kappa = 0.05 fit, whose Delta_inf deviates from eqs 25-26 (README): its central
+// The narrow contact of the kappa = 0.05 fit, whose Delta_inf deviates from eqs 25-26 (docs/validation.md): its central
 // film, Barus + incompressible, Richardson-extrapolated from 65^2 and 129^2, within 5 % of the
 // Nijenbanning-Venner-Moes formula (measured -3.9 %; 257^2 alone: -4.1 %).
 TEST(EhlSteady, CentralFilmMatchesNijenbanningNarrowContact) {
