@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Compare two result trees of the project's tools, number by number.
 
-usage: scripts/compare_results.py REFERENCE CANDIDATE [--rtol R] [--atol A] [--renames FILE] [--quiet]
+usage: scripts/compare_results.py REFERENCE CANDIDATE [--rtol R] [--atol A] [--renames FILE]
+                                  [--same-path REF=CAND ...] [--quiet]
 
 Walks REFERENCE and compares every file with the one at the same relative path in CANDIDATE:
   *.csv                 header names and every value (numbers within rtol/atol, text equal); comment
@@ -11,17 +12,23 @@ Walks REFERENCE and compares every file with the one at the same relative path i
   *.h5                  every dataset (numbers within rtol/atol) and attribute, except provenance
                         attributes (version, git commit, effective config, overrides, creation time) and
                         the run-time ones of the JSON files
-  *.txt, *.md, *.log    line by line with the numbers of each line compared within rtol/atol and runs of
-                        blanks taken as one (table alignment follows the column names); lines with
-                        wall-clock times, dates or provenance skipped
+  *.txt, *.md, *.log    lines aligned by their words (numbers masked, runs of blanks taken as one, so
+                        table alignment may follow the column names); the numbers of aligned lines are
+                        compared within rtol/atol, passages whose words changed are listed as such;
+                        lines with wall-clock times, dates or provenance and Markdown tables of wall
+                        seconds are skipped
   *.toml                effective configurations: compared without their provenance comment lines
   *.png                 present in both (images are not compared pixel by pixel)
 --renames FILE: a JSON object {"old name": "new name", ...} applied to CSV column names, JSON keys, HDF5
 paths (a whole path, or each of its components), HDF5 attribute names and words of text lines of
 REFERENCE before comparing (for an intended renaming of an output field).
+--same-path REF=CAND: a path prefix in REFERENCE's strings that names the same place as CAND in the
+candidate's (the two source trees, the two output directories); repeatable. Files whose name contains
+"timing" (run times of the steps) are skipped.
 Exit code 0 when every file matches, 1 otherwise (the differences are listed), 2 on bad arguments.
 """
 import argparse
+import difflib
 import json
 import math
 import os
@@ -33,11 +40,12 @@ RUNTIME_KEYS = {"wall_s", "cpu_s", "elapsed_s", "version", "git_commit", "commit
                 "set", "config_overrides", "created", "timings", "total_s", "time_s", "solve_s",
                 "wall_time_s", "cpu_time_s", "build_s", "ring_build_s", "newmark_s", "created_utc",
                 "steps_per_s"}
+RUNTIME_KEY = re.compile(r"(^|_)(wall|cpu|setup)(_|$)|per_step_s$|steps_per_s$")
 PROVENANCE_ATTRS = {"version", "git_commit", "effective_config", "config_overrides", "created",
                     "created_utc", "program", "command_line", "commit", "hostname"}
 TIME_LINE = re.compile(r"(elapsed|ETA|wall|cpu time|\bin [0-9.]+ ?s\b|[0-9.]+ s\)|\bseconds?\b|"
                        r"version .* commit|commit [0-9a-f]{7,}|\d{4}-\d\d-\d\d|built in|took|timing|"
-                       r"reproduce_paper: .*\(\d+ s\)|^\+ )")
+                       r"reproduce_paper: .*\(\d+ s\)|^\+ |steps/s)")
 
 
 class Diff:
@@ -46,6 +54,7 @@ class Diff:
         self.problems = []
         self.worst = 0.0
         self.values = 0
+        self.passages = 0
 
     def number(self, where, a, b):
         self.values += 1
@@ -62,6 +71,19 @@ class Diff:
 
     def note(self, msg):
         self.problems.append(msg)
+
+    def text(self, msg):
+        self.problems.append(msg)
+        self.passages += 1
+
+
+def is_runtime_key(key):
+    """Keys whose values are run times (or provenance), not results."""
+    return key in RUNTIME_KEYS or bool(RUNTIME_KEY.search(key))
+
+
+# (reference, candidate) path prefixes that name the same place: set by --same-path
+PATH_ALIASES = []
 
 
 def renamed(name, renames):
@@ -80,6 +102,8 @@ def same_words(line):
 
 
 def rename_words(line, renames):
+    for old, new in PATH_ALIASES:
+        line = line.replace(old, new)
     if not renames:
         return line
     return re.sub(r"[A-Za-z_][A-Za-z0-9_]*", lambda m: renames.get(m.group(0), m.group(0)), line)
@@ -135,7 +159,7 @@ def compare_json_value(where, a, b, d, renames):
     if isinstance(a, dict) and isinstance(b, dict):
         a = {renamed(k, renames): v for k, v in a.items()}
         for k in sorted(set(a) | set(b)):
-            if k in RUNTIME_KEYS:
+            if is_runtime_key(k):
                 continue
             if k not in a or k not in b:
                 d.note(f"{where}.{k}: only in {'candidate' if k in b else 'reference'}")
@@ -167,21 +191,40 @@ def compare_json(path, a_path, b_path, d, renames):
 
 
 def compare_lines(path, la, lb, d):
+    """Lines aligned by their words (numbers masked): the numbers of matching lines are compared; lines
+    that only one side has, or whose words differ, are listed as a changed passage."""
     la = [x for x in la if not TIME_LINE.search(x)]
     lb = [x for x in lb if not TIME_LINE.search(x)]
-    if len(la) != len(lb):
-        d.note(f"{path}: {len(la)} vs {len(lb)} lines (timing lines excluded)")
-    for i, (x, y) in enumerate(zip(la, lb), start=1):
-        if same_words(x) != same_words(y):
-            d.note(f"{path}: line {i} differs:\n    - {x}\n    + {y}")
+    wa, wb = [same_words(x) for x in la], [same_words(y) for y in lb]
+    for op, i1, i2, j1, j2 in difflib.SequenceMatcher(None, wa, wb, autojunk=False).get_opcodes():
+        if op == "equal":
+            for i, j in zip(range(i1, i2), range(j1, j2)):
+                for u, v in zip(NUMBER.findall(la[i]), NUMBER.findall(lb[j])):
+                    d.number(f"{path}: line {j + 1}", float(u), float(v))
             continue
-        for u, v in zip(NUMBER.findall(x), NUMBER.findall(y)):
-            d.number(f"{path}: line {i}", float(u), float(v))
+        old = "".join(f"\n    - {x}" for x in la[i1:i2])
+        new = "".join(f"\n    + {y}" for y in lb[j1:j2])
+        d.text(f"{path}: lines {j1 + 1}-{max(j2, j1 + 1)} of the candidate differ:{old}{new}")
+
+
+def drop_timing_tables(lines):
+    """Markdown tables whose header names wall-clock seconds ("wall s") are run times, not results."""
+    out, skipping = [], False
+    for x in lines:
+        if x.startswith("|") and re.search(r"\bwall s\b", x):
+            skipping = True
+        elif skipping and not x.startswith("|"):
+            skipping = False
+        if not skipping:
+            out.append(x)
+    return out
 
 
 def compare_text(path, a_path, b_path, d, renames):
     la = [rename_words(x.rstrip("\n"), renames) for x in open(a_path, encoding="utf-8", errors="replace")]
     lb = [x.rstrip("\n") for x in open(b_path, encoding="utf-8", errors="replace")]
+    if path.endswith(".md"):
+        la, lb = drop_timing_tables(la), drop_timing_tables(lb)
     if path.endswith(".toml"):
         la = [x for x in la if not x.startswith("#")]
         lb = [x for x in lb if not x.startswith("#")]
@@ -203,7 +246,7 @@ def compare_h5(path, a_path, b_path, d, renames):
         return items
 
     def attrs(obj):
-        return {k: obj.attrs[k] for k in obj.attrs if k not in PROVENANCE_ATTRS and k not in RUNTIME_KEYS}
+        return {k: obj.attrs[k] for k in obj.attrs if k not in PROVENANCE_ATTRS and not is_runtime_key(k)}
 
     def same_value(where, x, y):
         if isinstance(x, bytes):
@@ -273,6 +316,9 @@ def main():
     ap.add_argument("--rtol", type=float, default=1e-9, help="relative tolerance (default 1e-9)")
     ap.add_argument("--atol", type=float, default=1e-300, help="absolute tolerance (default 1e-300)")
     ap.add_argument("--renames", help="JSON file {old: new} of intended output-name changes")
+    ap.add_argument("--same-path", action="append", default=[], metavar="REF=CAND",
+                    help="a path prefix of the reference that names the same place as the candidate's "
+                         "(repeatable; e.g. the two source trees)")
     ap.add_argument("--quiet", action="store_true", help="print only the summary")
     args = ap.parse_args()
     for p in (args.reference, args.candidate):
@@ -280,6 +326,11 @@ def main():
             print(f"compare_results: '{p}' is not a directory", file=sys.stderr)
             return 2
     renames = json.load(open(args.renames)) if args.renames else {}
+    for alias in args.same_path:
+        if "=" not in alias:
+            print(f"compare_results: --same-path '{alias}' is not REF=CAND", file=sys.stderr)
+            return 2
+        PATH_ALIASES.append(tuple(alias.split("=", 1)))
     d = Diff(args.rtol, args.atol)
     handlers = {".csv": compare_csv, ".json": compare_json, ".jsonl": compare_json, ".h5": compare_h5,
                 ".txt": compare_text, ".md": compare_text, ".log": compare_text, ".toml": compare_text}
@@ -294,6 +345,8 @@ def main():
                 continue
             files += 1
             ext = os.path.splitext(n)[1]
+            if "timing" in n:  # run times of the steps, not results
+                continue
             if ext in handlers:
                 try:
                     handlers[ext](rel, a, b, d, renames)
@@ -308,7 +361,8 @@ def main():
         for p in d.problems:
             print(p)
     print(f"compare_results: {files} files, {d.values} values, largest relative difference "
-          f"{d.worst:.3g}, {len(d.problems)} differences (rtol {args.rtol:g})")
+          f"{d.worst:.3g}, {len(d.problems)} differences (rtol {args.rtol:g}; "
+          f"{d.passages} of them changed passages of text)")
     return 0 if not d.problems else 1
 
 

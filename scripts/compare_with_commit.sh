@@ -59,7 +59,8 @@ status=0
 for part in quickstart paper_quick; do
     echo "== compare $part"
     /usr/bin/python3 "$root/scripts/compare_results.py" "$work/reference/$part" "$work/candidate/$part" \
-        --rtol "$rtol" "${renames[@]}" || status=1
+        --rtol "$rtol" "${renames[@]}" --same-path "$tree=$root" \
+        --same-path "$work/reference=$work/candidate" || status=1
 done
 [ $status = 0 ] && echo "compare_with_commit: same results as ${commit:0:12}" ||
     echo "compare_with_commit: results differ from ${commit:0:12} (listed above)"
