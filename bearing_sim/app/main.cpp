@@ -6,8 +6,9 @@
 // Sample runs:  bearing_sim run configs/6202.toml --out results/6202
 //               bearing_sim static configs/6202.toml --set operating.axial_load=100 --out results/6202_100N
 //               bearing_sim modes configs/6202.toml --set ring.model=rigid --json --out results/6202_rigid
-//               bearing_sim sweep configs/6202.toml --set contact.stiffness=dynamic --out
-//               results/6202/dynamic bearing_sim sweep configs/6202.toml --set contact.damping=table
+//               bearing_sim sweep configs/6202.toml --set contact.stiffness=dynamic
+//                           --out results/6202/dynamic
+//               bearing_sim sweep configs/6202.toml --set contact.damping=table
 //                           --set analysis.modal_damping=dynamic --out results/6202/damping/dynamic
 //               bearing_sim contact configs/6202.toml --out results/6202/contact
 //               bearing_sim transient configs/6202.toml --set operating.axial_load=100
