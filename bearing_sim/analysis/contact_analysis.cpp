@@ -58,7 +58,7 @@ ContactAnalysis run_contact_analysis(const BearingConfig& cfg) {
             row.approach_ehl = d_ehl;
             row.stiffness_dry = common::hertz_contact(g, Q).stiffness;
             row.stiffness_ehl = r.stiffness;
-            row.C_eq11 = common::damping_fit(mp.M, mp.L, common::MRange::power_law).value;
+            row.C_eq11 = common::eq11_damping(mp.M, mp.L, common::MRange::power_law).value;
             row.c = r.damping;
             row.C = r.damping / common::damping_dimensional(g, r.force, us, 1.0);
             row.alpha_ehl = e.contact_angle;

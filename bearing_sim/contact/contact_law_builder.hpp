@@ -1,6 +1,6 @@
 #pragma once
 /// Builds the contact law of one ball-raceway contact from the configuration (dry Hertz, the paper's EHL
-/// fits, or - once available - the interpolated EHL table), behind common::ContactLaw.
+/// fits, or the interpolated EHL table), behind common::ContactLaw.
 
 #include "bearing_sim/config/bearing_config.hpp"
 #include "common/physics/contact_law.hpp"

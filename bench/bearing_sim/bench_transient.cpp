@@ -40,6 +40,15 @@ struct Args {
     double amplitude = 1e-9; ///< energy mode: initial peak displacement scale [m]
 };
 
+/// The usage text of --help (the modes of the header comment above).
+constexpr const char* usage =
+    "usage: bench_transient steps|run|energy [config] [--set k=v ...] [--amplitude m]\n"
+    "  steps   Newmark steps/s of the bearing model under the random force\n"
+    "  run     the whole transient analysis as `bearing_sim transient` runs it, wall time\n"
+    "  energy  undamped bearing (--set contact.damping=none), dry contacts, small-amplitude free vibration:\n"
+    "          relative energy drift over 1e5 steps (--amplitude: initial peak displacement scale [m])\n"
+    "config defaults to configs/6202.toml of the source tree; prints one line of key = value per result.\n";
+
 Args parse(int argc, char** argv) {
     Args a;
     if (argc < 2) throw common::Error("usage: bench_transient steps|run|energy [config] [--set k=v ...]");
@@ -165,6 +174,10 @@ int bench_energy(const BearingConfig& cfg, double amplitude) {
 
 int main(int argc, char** argv) {
     try {
+        if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+            std::cout << usage;
+            return 0;
+        }
         const Args a = parse(argc, argv);
         const BearingConfig cfg = load_bearing_config(a.config, a.overrides);
         header(cfg);

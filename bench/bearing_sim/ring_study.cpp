@@ -305,7 +305,19 @@ void timings() {
 } // namespace
 
 int main(int argc, char** argv) {
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    if (argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+        std::printf("usage: ring_study [--quick]\n"
+                    "  prints 1. a slender ring against thin-ring theory, 2. the 6202 free-mode mesh\n"
+                    "  convergence, 3. CMS against full FE modes for several reduction sizes, 4. a static\n"
+                    "  point load CMS against full, 5. build and raceway-map timings; --quick: without the "
+                    "finest mesh of step 2\n");
+        return 0;
+    }
+    if (argc > 1 && std::strcmp(argv[1], "--quick") != 0) {
+        std::fprintf(stderr, "ring_study: unknown argument '%s' (usage: ring_study [--quick])\n", argv[1]);
+        return 2;
+    }
+    const bool quick = argc > 1;
     thin_ring();
     convergence(quick);
     cms_vs_full();

@@ -92,7 +92,7 @@ ContactResponse EhlFitLaw::evaluate(double delta, double delta_rate, double u_s)
     r.L = L;
     r.flags = m_flags(s.M);
     if (damping_ == DampingModel::eq11_fit) {
-        const DampingFit C = damping_fit(s.M, L, MRange::power_law);
+        const Eq11Damping C = eq11_damping(s.M, L, MRange::power_law);
         r.damping = damping_dimensional(g_, s.force, u_s, C.value);
         if (kappa < 1.0) r.flags |= contact_flag_damping_noncircular;
     }

@@ -78,7 +78,7 @@ DeltaInf delta_inf_fit(double M, double L, double kappa, MRange policy) {
     return {(1.0 - w) * a.value + w * b.value, (1.0 - w) * a.dlnM + w * b.dlnM, inside};
 }
 
-DampingFit damping_fit(double M, double L, MRange policy) {
+Eq11Damping eq11_damping(double M, double L, MRange policy) {
     const bool inside = check_M(M, policy);
     check_L(L);
     const double r = 0.98 - L / 60.0;

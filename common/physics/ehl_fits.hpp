@@ -50,11 +50,11 @@ struct DeltaInf {
 DeltaInf delta_inf_fit(double M, double L, double kappa, MRange policy = MRange::strict);
 
 /// C(M, L) = r M^s with r = 0.98 - L/60, s = -0.83 - L/125 (eq 11; kappa = 1, Omega = 5.13).
-struct DampingFit {
+struct Eq11Damping {
     double value;   ///< C [-]
     double dlnM;    ///< dC/d ln M [-]
     bool in_domain; ///< false when M was outside [M_min, M_max] and the power law was continued
 };
-DampingFit damping_fit(double M, double L, MRange policy = MRange::strict);
+Eq11Damping eq11_damping(double M, double L, MRange policy = MRange::strict);
 
 } // namespace common

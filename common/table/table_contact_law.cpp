@@ -71,7 +71,7 @@ ContactResponse TableContactLaw::evaluate(double delta, double delta_rate, doubl
                 flags |= contact_flag_damping_tail;
             if (ds.flags & contact_flag_table_gap) flags |= contact_flag_damping_gap;
         } else {
-            C = damping_fit(s.M, L, MRange::power_law).value;
+            C = eq11_damping(s.M, L, MRange::power_law).value;
             if (damping_ == Damping::table) flags |= contact_flag_damping_fallback;
             if (kappa < 1.0) flags |= contact_flag_damping_noncircular;
         }

@@ -157,7 +157,7 @@ void add_fit(nlohmann::json& j, const TransientProblem& p, const DampingRunResul
                        {"max_sample_misfit", r.spring->max_sample_misfit()}};
     if (p.steady.kappa == 1.0 && p.steady.L <= common::fit_domain.L_max &&
         p.steady.M >= common::fit_domain.M_min && p.steady.M <= common::fit_domain.M_max)
-        j["C_eq11"] = common::damping_fit(p.steady.M, p.steady.L).value;
+        j["C_eq11"] = common::eq11_damping(p.steady.M, p.steady.L).value;
 }
 
 /// Step counts and times of the run, and the scheme's own damping of film modulations, into j.

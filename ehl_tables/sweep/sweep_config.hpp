@@ -1,6 +1,7 @@
 #pragma once
 /// Configuration of an EHL table sweep (`ehl_tables sweep <sweep.toml>`): the axes, the solver
-/// options of `ehl_tables solve` and the Roelands/Dowson-Higginson closure. Strict TOML (common/config).
+/// options of `ehl_tables solve`, the Roelands/Dowson-Higginson closure, and the optional [damping] and
+/// [impedance] sections. Strict TOML (common/io/config.hpp).
 
 #include "common/io/config.hpp"
 #include "ehl_tables/impedance/contact_impedance.hpp"

@@ -36,7 +36,7 @@ TEST(Kinematics, SumVelocityFromSurfaceSpeeds) {
     EXPECT_NEAR(ci.Ry, 0.52 * g.ball_diameter / 0.04, 1e-15);
 }
 
-TEST(RigidRing, DryEquilibriumMatchesIndependentGeometricSolution) {
+TEST(HarrisStatics, DryEquilibriumMatchesIndependentGeometricSolution) {
     // Independent formulation: unknown axial shift s of the outer groove centre; distance of the groove
     // centres A(s) = |(A0 cos a0, A0 sin a0 + s)|, ball load Q = Kn (A - A0)^1.5 (inner and outer Hertz
     // springs in series), F_a = Z Q sin(alpha), sin(alpha) = (A0 sin a0 + s)/A. Bisection on s.
@@ -74,7 +74,7 @@ TEST(RigidRing, DryEquilibriumMatchesIndependentGeometricSolution) {
     EXPECT_GT(e.contact_angle, e.free_angle);
 }
 
-TEST(RigidRing, LubricationLowersTheContactAngle) {
+TEST(HarrisStatics, LubricationLowersTheContactAngle) {
     // Figure 11 trend: the film takes up clearance, so the contact angle falls with speed and the ball
     // load rises (F_a = Z Q sin alpha).
     const BearingConfig c = reference();

@@ -1,4 +1,4 @@
-// common/output: text tables as CSV.
+// common/io/output: text tables as CSV.
 #include "common/io/output.hpp"
 
 #include <gtest/gtest.h>

@@ -23,7 +23,7 @@ TEST(EhlFits, HandComputedValues) {
     EXPECT_NEAR(k005.p, 30.5, 1e-12);
     EXPECT_NEAR(k005.q, -0.8140823264092805, 1e-14);
     // eq 11: C(200, 10) = 0.0066 (docs/physics_conventions.md, Corrected equations)
-    EXPECT_NEAR(damping_fit(200, 10).value, 0.006551357146086357, 1e-15);
+    EXPECT_NEAR(eq11_damping(200, 10).value, 0.006551357146086357, 1e-15);
 }
 
 TEST(EhlFits, LnKappaInterpolation) {
@@ -90,7 +90,7 @@ TEST(EhlFits, OutOfDomain) {
     EXPECT_THROW(delta_inf_fit(100.0, 10, 0.03), Error);
     EXPECT_THROW(delta_inf_fit(100.0, 10, 1.2), Error);
     EXPECT_THROW(delta_inf_fit(std::nan(""), 10, 1.0), Error);
-    EXPECT_THROW(damping_fit(100.0, 60.0), Error);
+    EXPECT_THROW(eq11_damping(100.0, 60.0), Error);
     try {
         delta_inf_fit(100.0, 30, 1.0);
         FAIL();

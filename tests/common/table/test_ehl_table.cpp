@@ -417,7 +417,7 @@ EhlTable table_with_circular_damping(std::size_t& gap) {
             const double M = t.M()[iM];
             if (M < 20.0 || M > 600.0) continue;
             const std::size_t i = t.index(ik1, iL, iM);
-            d.C[i] = 2.0 * damping_fit(M, t.L()[iL], MRange::power_law).value;
+            d.C[i] = 2.0 * eq11_damping(M, t.L()[iL], MRange::power_law).value;
             d.status[i] = 0;
         }
     gap = 0;
@@ -455,7 +455,7 @@ TEST(TableContactLaw, DampingFromTheTableInsideAndBeyondItsMRangeAndAcrossAGap) 
         ASSERT_GT(r.M, c.M_lo);
         ASSERT_LT(r.M, c.M_hi);
         EXPECT_EQ(r.flags & damping_bits, c.bits) << describe_contact_flags(r.flags);
-        const double C = c.factor * damping_fit(r.M, r.L, MRange::power_law).value;
+        const double C = c.factor * eq11_damping(r.M, r.L, MRange::power_law).value;
         EXPECT_NEAR(r.damping, damping_dimensional(gc, r.force, c.u_s, C), c.tol * r.damping)
             << r.M << " " << r.L;
     }
@@ -470,7 +470,7 @@ TEST(TableContactLaw, DampingFromTheTableInsideAndBeyondItsMRangeAndAcrossAGap) 
     const ContactResponse r = circ.evaluate(delta, 0.0, u_s);
     ASSERT_NEAR(r.M, M_gap, 1e-6 * M_gap);
     EXPECT_EQ(r.flags & damping_bits, contact_flag_damping_gap) << describe_contact_flags(r.flags);
-    const double C = 2.0 * damping_fit(r.M, r.L, MRange::power_law).value;
+    const double C = 2.0 * eq11_damping(r.M, r.L, MRange::power_law).value;
     EXPECT_NEAR(r.damping, damping_dimensional(gc, r.force, u_s, C), 0.01 * r.damping);
 }
 
@@ -484,7 +484,7 @@ TEST(TableContactLaw, DampingElseEq11AndSaysWhich) {
     EXPECT_EQ(r.flags & damping_bits, contact_flag_damping_fallback | contact_flag_damping_noncircular)
         << describe_contact_flags(r.flags);
     EXPECT_NEAR(r.damping,
-                damping_dimensional(ge, r.force, 5.0, damping_fit(r.M, r.L, MRange::power_law).value),
+                damping_dimensional(ge, r.force, 5.0, eq11_damping(r.M, r.L, MRange::power_law).value),
                 1e-9 * r.damping);
     EXPECT_NE(describe_contact_flags(r.flags).find("no valid table value"), std::string::npos);
     // Damping::eq11 never consults the table and raises no fallback flag.
@@ -493,7 +493,7 @@ TEST(TableContactLaw, DampingElseEq11AndSaysWhich) {
     const ContactResponse r11 = circ11.evaluate(circ11.approach_from_load(40.0, 5.0), 0.0, 5.0);
     EXPECT_EQ(r11.flags & damping_bits, 0u);
     EXPECT_NEAR(r11.damping,
-                damping_dimensional(gc, r11.force, 5.0, damping_fit(r11.M, r11.L, MRange::power_law).value),
+                damping_dimensional(gc, r11.force, 5.0, eq11_damping(r11.M, r11.L, MRange::power_law).value),
                 1e-9 * r11.damping);
 }
 

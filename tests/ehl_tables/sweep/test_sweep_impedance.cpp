@@ -1,6 +1,6 @@
 // The impedance section of the table sweep: [impedance] config keys, the impedance jobs (one per
 // (kappa, L, M, w), w = 0 the steady limit), their journal records, the /impedance/* part of the assembled
-// table and its interpolation (common/table_impedance); with [damping] too: the fingerprint, resume and the
+// table and its interpolation (common/table/table_impedance); with [damping] too: the fingerprint, resume and the
 // reuse of each kind of job by its own settings. The forced runs themselves: test_contact_impedance.
 #include "common/core/error.hpp"
 #include "common/physics/contact_law.hpp"
