@@ -1,5 +1,6 @@
 # ehl_tables: the offline stage.
-#   multigrid/  grids, grid transfers, line relaxation, elastic deformation (FFT / MLMI), the FAS cycle
+#   multigrid/  grids, grid transfers, line relaxation, elastic deformation (exact cell integrals of the
+#               kernel, zero-padded FFT convolution with FFTW), the FAS cycle
 #   steady/     discretization of the steady EHL equations, lubricant coefficient kernel, steady solver
 #   transient/  transient EHL with the ball's equation of motion, damping fit and its error estimate
 #   impedance/  dynamic stiffness and damping k(w), C(w) by forced oscillation

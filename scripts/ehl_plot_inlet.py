@@ -4,10 +4,12 @@
 Usage: scripts/ehl_plot_inlet.py OUTDIR [OUT.png]
 
 Reads OUTDIR/inlet.jsonl (one `ehl_tables solve --json` object per line; lines without a solution, such as
-{"failed_args": ...}, are skipped) and draws one panel per kappa: Delta_inf minus the corrected fit (eqs 5-6,
-23-26, docs/physics_conventions.md; from ehl_validate_report.py) over X_in, one colour per M, one line style per
-L, the +-0.03 band of the acceptance criterion |Delta_inf - fit| <= 0.03 shaded, the default rule's inlet
-marked by a filled circle. Non-converged solves are left out of the lines. OUT.png defaults to OUTDIR/inlet_scan.png.
+{"failed_args": ...}, are skipped) and draws one panel per kappa: Delta_inf minus the paper's fit with its
+corrections (eq 6 for kappa = 1, eqs 23-24 for 0.22, eqs 25-26 for 0.05, linear in ln kappa between them;
+docs/physics_conventions.md, Corrected equations; delta_fit of ehl_validate_report.py) over X_in, one colour
+per M, one line style per L, the +-0.03 band of the acceptance criterion |Delta_inf - fit| <= 0.03 shaded, the
+default rule's inlet marked by a filled circle. Non-converged solves are left out of the lines. OUT.png
+defaults to OUTDIR/inlet_scan.png.
 """
 import os
 import sys

@@ -15,15 +15,10 @@
 #   --stiffness-only recompute the stiffness cases (e.g. after a solver change), keep the damping and
 #                  impedance jobs the existing table holds (--damping-from, --impedance-from; those runs do not
 #                  use the stiffness cases)
-# Every mode but the first run keeps the impedance jobs the table holds (--impedance-from).
 #   --retry-failed keep every converged stiffness case and valid or flagged damping job of the existing table
 #                  and recompute only the failed ones (after a solver improvement; --retry-failed all)
-# Measured on the 2-core development VM (2026-12-13): stiffness 4290 s, damping (78 jobs, 15 with the 257^2
-# refined error estimate) 3336 s, 2 ranks; --add-damping of kappa = 0.22 and then 0.15 (78 jobs each, the
-# jobs already in the table reused) 2731 s and 3379 s; (2026-12-14) L = 15, 20 for those three (78 jobs)
-# 1530 s, kappa = 0.11, 0.075 at L 5-20 (damping.L_min, 130 jobs) 1929 s, kappa = 0.4, 0.05 at L 5-20 (130
-# jobs) 2194 s. (2026-12-17) the impedance section (96 cases x 6 w, 65^2) with --add-impedance: see docs/contact_tables.md.
-# A full regeneration with the current config (572 damping jobs) takes about 4290 s + 4.2 h + the impedance.
+# Every option but --resume keeps the impedance jobs the existing table holds (--impedance-from); a run
+# without options (or its --resume) computes the whole table. Durations of the runs that made the shipped table: docs/contact_tables.md.
 set -euo pipefail
 case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Newcomer's first command: install dependencies, build, and run the main job on the reference
-# 6202 bearing (configs/6202.toml): static equilibrium, eigenfrequencies (Table 1), the speed sweep
-# (Figures 10-12, with plots; Figure 10 also with the contacts' dynamic stiffness), the modal damping vs
-# speed (constant contact dampers and C(w) at each mode's frequency) and the rigid-ring contact report.
+# Newcomer's first command: installs the dependencies, builds the release preset and runs bearing_sim on
+# the reference 6202 bearing (configs/6202.toml):
+#   bearing_sim run      the analyses of the config's [analysis] section: static equilibrium,
+#                        eigenfrequencies (Table 1) and the speed sweep (Figures 10-12, with plots)
+#   bearing_sim sweep    the same sweep with the contacts' dynamic stiffness k(w) (dashed in Figure 10),
+#                        and twice with the table's contact damping: modal damping vs speed with constant
+#                        contact dampers and with C(w) at each mode's frequency
+#   bearing_sim contact  the rigid-ring contact report
 # Results go to results/6202/.
 # usage: scripts/quickstart.sh   (no arguments)
 set -euo pipefail
