@@ -3,7 +3,7 @@
 # side-by-side report.
 #
 # usage: scripts/reproduce_paper.sh [--quick] [--out DIR] [--sweep] [--build DIR] [--ranks N]
-#   --quick      coarse grids (steady 129^2, transient 65^2, no error estimates, 13 speeds): a few minutes
+#   --quick      coarse grids (steady 129^2, transient 65^2, no error estimates, 13 speeds)
 #   --out DIR    output directory (default results/paper, or results/paper_quick with --quick)
 #   --sweep      compute the EHL table with a fresh MPI sweep instead of using configs/tables/ehl_default.h5
 #                (full: configs/sweep_default.toml, ~1.8 h on 2 cores; quick: a 672-case 65^2 sub-sweep,
@@ -11,6 +11,7 @@
 #   --build DIR  build directory with the executables (default build/release, built if missing)
 #   --ranks N    MPI ranks of --sweep (default: number of cores)
 #
+# With the shipped table the full run and --quick each take about a minute on 2 cores (2026-12-22).
 # Writes DIR/report.md (Tables 1 and 2, key numbers as paper / ours / ratio, a caption per figure),
 # DIR/key_numbers.json (what tests/regression checks), the PNGs of Figures 3-8 and 10-13, and the raw
 # outputs of every step in DIR/ehl/ and DIR/bearing/. Each command run is echoed and logged in DIR/commands.log.
