@@ -6,7 +6,7 @@
 #   2. 11 s (0.5 s discarded), 2^19-sample segments (0.38 Hz), 1e-6 N: results/6202_table2_long/
 #      (resolves the out-of-plane flexural mode; the tilting mode stays unresolved, see docs/bearing_transients.md)
 #   3. bench_transient energy: undamped, dry (0 rpm), 1e5 steps
-# usage: scripts/transient_table2.sh [build dir]   (default build/release; ~5 min on one core)
+# usage: scripts/transient_table2.sh [build dir]   (default build/release; 56 s on 2 cores, 2026-12-22)
 set -euo pipefail
 case "${1:-}" in -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 cd "$(dirname "$0")/.."
