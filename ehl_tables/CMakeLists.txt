@@ -2,7 +2,8 @@
 #   multigrid/  grids, grid transfers, line relaxation, elastic deformation (FFT / MLMI), the FAS cycle
 #   steady/     discretization of the steady EHL equations, lubricant coefficient kernel, steady solver
 #   transient/  transient EHL with the ball's equation of motion, damping fit and its error estimate
-#   impedance/  dynamic stiffness and damping k(w), C(w) by forced oscillation
+#   impedance/  dynamic stiffness and damping k(w), C(w) by forced oscillation and by the linearised
+#               problem in the frequency domain
 #   sweep/      table sweep: config, case runner, journal (MPI-free) and the MPI scheduler (ehl_sweep)
 #   app/        the ehl_tables command line
 add_library(ehl
@@ -17,6 +18,7 @@ add_library(ehl
   transient/transient_solver.cpp
   transient/damping_fit.cpp
   impedance/contact_impedance.cpp
+  impedance/linear_impedance.cpp
   sweep/sweep_config.cpp
   sweep/sweep_runner.cpp
   sweep/sweep_journal.cpp)

@@ -55,3 +55,8 @@ ehlb_add_script_test(Solve.OutputsJsonHdf5Config
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/solve_outputs_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/solve_outputs
   LABELS unit
   TIMEOUT 60)
+# The linearised problem in the frequency domain: kernel, w = 0 limit, against the forced oscillation (33^2).
+ehlb_add_test(test_linear_impedance
+  SOURCES impedance/test_linear_impedance.cpp
+  LIBS ehl
+  LABELS unit)
