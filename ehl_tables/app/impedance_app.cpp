@@ -6,6 +6,7 @@
 #include "common/physics/lubricant.hpp"
 #include "ehl_tables/app/contact_cli_options.hpp"
 #include "ehl_tables/impedance/contact_impedance.hpp"
+#include "ehl_tables/impedance/linear_impedance.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@ struct ImpedanceCommand::State {
     std::vector<double> w{1.0, 2.0, 3.0, 4.5, 6.5};
     ContactCliOptions contact; ///< laws, closure, domain
     bool quasi_static = false;
+    std::string method = "time"; ///< time: forced oscillation; linear: the linearised problem
     std::string out;
     bool json = false;
     CLI::App* cmd = nullptr;
@@ -41,7 +43,8 @@ ImpedanceCommand::ImpedanceCommand(CLI::App& app) : s_(std::make_unique<State>()
         "impedance",
         "dynamic stiffness k(w) and damping C(w) of one contact at (M, L, kappa) by forced oscillation at "
         "each frequency of --w: Delta(T) = Delta_inf + A sin(w T) prescribed, the contact force's first "
-        "harmonic = A (k sin + w C cos) (eq 8 convention, Hertzian units); prints a table (text or --json) "
+        "harmonic = A (k sin + w C cos) (eq 8 convention, Hertzian units), or (--method linear) from the "
+        "linearised problem in the frequency domain; prints a table (text or --json) "
         "and writes it as CSV (--out)");
     s.cmd = c;
     c->add_option("--M", p.steady.M, "Moes load parameter M [-]")->capture_default_str();
@@ -61,6 +64,14 @@ ImpedanceCommand::ImpedanceCommand(CLI::App& app) : s_(std::make_unique<State>()
         "--settle", st.settle,
         "settling time before the window [-] (default: domain length x_out - x_in plus one period)");
     c->add_option("--dt", p.dt, "time step dT [-] (default: mesh size dX)");
+    c->add_option("--method", s.method,
+                  "time: forced oscillation in the time domain; linear: the linearised problem in the "
+                  "frequency domain around the steady solution (dense solve, --grid <= " +
+                      std::to_string(linear_impedance_max_grid) +
+                      "; --amplitude, --fit-periods, --settle, "
+                      "--dt, --tol-*, --max-cycles unused)")
+        ->check(CLI::IsMember({"time", "linear"}))
+        ->capture_default_str();
     c->add_flag("--quasi-static", s.quasi_static,
                 "without the squeeze term d(rho H)/dT: C must come out 0 and k the steady dI/dDelta");
     add_contact_options(*c, s.contact, p.steady);
@@ -141,31 +152,22 @@ common::Table rows_table(const std::vector<ImpedancePoint>& pts) {
 
 } // namespace
 
-int ImpedanceCommand::run() {
-    State& s = *s_;
-    if (!*s.cmd) return -1;
-    ImpedanceSettings& st = s.settings;
-    TransientProblem& p = st.run;
-    apply_contact_options(s.contact, p.steady);
-    p.squeeze = !s.quasi_static;
-    if (s.w.empty()) throw common::Error("--w: at least one frequency needed");
-    for (double w : s.w)
-        common::require_range("--w", w, 1e-2, 1e3);
-    common::require_range("--amplitude", st.amplitude, 1e-6, 0.5);
-    common::require_range("--fit-periods", st.fit_periods, 1, 1000);
-    for (double w : s.w) { // every frequency checked before the first run: no partial output
-        ImpedanceSettings check = st;
-        check.w = w;
-        validate(check);
-    }
-    const Domain dom =
-        p.steady.domain ? *p.steady.domain : default_domain(p.steady.M, p.steady.L, p.steady.kappa);
-    const nlohmann::json inputs = inputs_json(st, dom, s.quasi_static);
-    const std::string provenance = "ehl_tables impedance " + std::string(common::program_version()) + " (" +
-                                   common::git_commit() + "); inputs " + inputs.dump() +
-                                   "; Hertzian units, force - mean = A (k sin(w T) + w C cos(w T))";
+namespace {
+
+/// The low-frequency limit and the points of one run, whichever the method.
+struct Measured {
+    LowFrequencyResponse lf;
+    std::vector<ImpedancePoint> pts;
+    bool ok = false;
+};
+
+/// Forced oscillation at every w (the CSV rewritten after each), the w -> 0 limit from held films.
+Measured run_time_domain(ImpedanceSettings& st, const std::vector<double>& ws, const std::string& provenance,
+                         const std::string& out) {
+    Measured m;
     // the w -> 0 limit from steady solves alone, the reference the low frequencies must approach
-    const LowFrequencyResponse lf = low_frequency_response(p);
+    m.lf = low_frequency_response(st.run);
+    const LowFrequencyResponse& lf = m.lf;
     std::fprintf(stderr, "impedance: w -> 0 from steady solves (squeeze term on): k0 = %.6g, C0 = %.6g%s%s\n",
                  lf.k0, lf.C0, lf.converged ? "" : ", NOT CONVERGED: ", lf.reason.c_str());
     const std::string provenance_lf = provenance +
@@ -175,42 +177,140 @@ int ImpedanceCommand::run() {
                                       "--quasi-static): k0 = " +
                                       common::format_value(lf.k0) + ", C0 = " + common::format_value(lf.C0) +
                                       (lf.converged ? std::string() : ", not converged: " + lf.reason);
-    std::vector<ImpedancePoint> pts;
-    bool ok = lf.converged;
-    for (double w : s.w) {
+    m.ok = lf.converged;
+    for (double w : ws) {
         st.w = w;
-        pts.push_back(measure_impedance(st));
-        const ImpedancePoint& r = pts.back();
-        ok = ok && r.converged;
+        m.pts.push_back(measure_impedance(st));
+        const ImpedancePoint& r = m.pts.back();
+        m.ok = m.ok && r.converged;
         std::fprintf(stderr,
                      "impedance: w = %g: k = %.6g, C = %.6g, Omega_equiv = %.4g (%d steps, %.2f s)%s%s\n", w,
                      r.k, r.C, r.omega_equiv, r.steps, r.wall_s,
                      r.converged ? "" : ", NOT CONVERGED: ", r.reason.c_str());
-        if (!s.out.empty()) common::write_text_atomic(s.out, rows_table(pts).csv(provenance_lf));
+        if (!out.empty()) common::write_text_atomic(out, rows_table(m.pts).csv(provenance_lf));
     }
+    return m;
+}
+
+/// A frequency-domain point in the row format of the forced oscillation (no time steps, no fit: those
+/// fields 0; mean force the base state's load).
+ImpedancePoint as_row(const LinearImpedancePoint& q, const SteadySolution& base) {
+    ImpedancePoint r;
+    r.w = q.w;
+    r.k = q.k;
+    r.C = q.C;
+    r.omega_equiv = q.k > 0.0 ? q.w / std::sqrt(q.k) : 0.0;
+    r.mean_force = 1.0 - base.force_error;
+    r.delta_inf = base.delta_inf;
+    r.converged = q.converged;
+    r.reason = q.reason;
+    r.wall_s = q.wall_s;
+    return r;
+}
+
+/// The linearised problem at w = 0 and every w (one steady solve); the w -> 0 limit is its w = 0 point.
+Measured run_linear(const TransientProblem& p, const std::vector<double>& ws, const std::string& provenance,
+                    const std::string& out) {
+    LinearImpedanceProblem lp;
+    lp.steady = p.steady;
+    lp.tol_residual = p.tol_residual_steady;
+    lp.tol_force = p.tol_force_steady;
+    lp.tol_delta = p.tol_delta_steady;
+    lp.squeeze = p.squeeze;
+    lp.w = {0.0};
+    lp.w.insert(lp.w.end(), ws.begin(), ws.end());
+    LinearImpedanceProblem lp0 = lp; // the w -> 0 limit with the squeeze term, as the time method gives it
+    lp0.squeeze = true;
+    const LinearImpedanceResult r = solve_linear_impedance(lp);
+    Measured m;
+    m.ok = r.converged;
+    m.lf.k0 = r.points.empty() ? 0.0 : r.points[0].k;
+    m.lf.C0 = r.points.empty() ? 0.0 : r.points[0].C;
+    m.lf.delta_inf = r.steady.delta_inf;
+    m.lf.converged = r.converged;
+    m.lf.reason = r.reason;
+    if (!p.squeeze) {
+        lp0.w = {0.0};
+        const LinearImpedanceResult r0 = solve_linear_impedance(lp0);
+        m.lf.C0 = r0.points.empty() ? 0.0 : r0.points[0].C;
+    }
+    for (std::size_t k = 1; k < r.points.size(); ++k)
+        m.pts.push_back(as_row(r.points[k], r.steady));
+    std::fprintf(stderr,
+                 "impedance (linear): %d unknowns, steady %.2f s, assembly %.2f s; w -> 0: k0 = %.6g, "
+                 "C0 = %.6g%s%s\n",
+                 r.unknowns, r.steady.wall_s, r.assembly_s, m.lf.k0, m.lf.C0,
+                 r.converged ? "" : ", FAILED: ", r.reason.c_str());
+    const std::string provenance_lf = provenance +
+                                      "\nlinearised problem in the frequency domain; w -> 0 limit "
+                                      "of the same (squeeze term on): k0 = " +
+                                      common::format_value(m.lf.k0) +
+                                      ", C0 = " + common::format_value(m.lf.C0);
+    if (!out.empty()) common::write_text_atomic(out, rows_table(m.pts).csv(provenance_lf));
+    return m;
+}
+
+} // namespace
+
+int ImpedanceCommand::run() {
+    State& s = *s_;
+    if (!*s.cmd) return -1;
+    ImpedanceSettings& st = s.settings;
+    TransientProblem& p = st.run;
+    apply_contact_options(s.contact, p.steady);
+    p.squeeze = !s.quasi_static;
+    const bool linear = s.method == "linear";
+    if (s.w.empty()) throw common::Error("--w: at least one frequency needed");
+    for (double w : s.w)
+        common::require_range("--w", w, 1e-2, 1e3);
+    common::require_range("--amplitude", st.amplitude, 1e-6, 0.5);
+    common::require_range("--fit-periods", st.fit_periods, 1, 1000);
+    if (linear && p.steady.grid > linear_impedance_max_grid)
+        throw common::Error("--method linear: --grid " + std::to_string(p.steady.grid) +
+                            " is above the limit " + std::to_string(linear_impedance_max_grid) +
+                            " of its dense solve (use --grid " + std::to_string(linear_impedance_max_grid) +
+                            " or less, or --method time)");
+    for (double w : s.w) { // every frequency checked before the first run: no partial output
+        ImpedanceSettings check = st;
+        check.w = w;
+        if (!linear) validate(check);
+    }
+    const Domain dom =
+        p.steady.domain ? *p.steady.domain : default_domain(p.steady.M, p.steady.L, p.steady.kappa);
+    const nlohmann::json inputs = inputs_json(st, dom, s.quasi_static);
+    const std::string provenance = "ehl_tables impedance " + std::string(common::program_version()) + " (" +
+                                   common::git_commit() + "); inputs " + inputs.dump() +
+                                   (linear ? "; method linear" : "") +
+                                   "; Hertzian units, force - mean = A (k sin(w T) + w C cos(w T))";
+    const Measured m =
+        linear ? run_linear(p, s.w, provenance, s.out) : run_time_domain(st, s.w, provenance, s.out);
+    const LowFrequencyResponse& lf = m.lf;
     if (s.json) {
         nlohmann::json j;
         j["command"] = "impedance";
         j["version"] = common::program_version();
         j["commit"] = common::git_commit();
+        j["method"] = s.method;
         j["inputs"] = inputs;
         j["points"] = nlohmann::json::array();
-        for (const ImpedancePoint& r : pts)
+        for (const ImpedancePoint& r : m.pts)
             j["points"].push_back(point_json(r));
         j["low_frequency"] = {
             {"k0", lf.k0}, {"C0", lf.C0}, {"converged", lf.converged}, {"reason", lf.reason}};
-        j["converged"] = ok;
+        j["converged"] = m.ok;
         std::cout << j.dump(2) << "\n";
     } else {
-        std::printf("ehl_tables impedance: M = %g, L = %g, kappa = %g, grid %d^2, amplitude %g%s\n%s",
+        std::printf("ehl_tables impedance: M = %g, L = %g, kappa = %g, grid %d^2, amplitude %g%s%s\n%s",
                     p.steady.M, p.steady.L, p.steady.kappa, p.steady.grid, st.amplitude,
                     s.quasi_static ? ", QUASI-STATIC (no squeeze term)" : "",
-                    rows_table(pts).pretty().c_str());
-        std::printf("w -> 0 limit from steady solves (squeeze term on): k0 = %.6g, C0 = %.6g%s\n", lf.k0,
-                    lf.C0, lf.converged ? "" : " (NOT CONVERGED)");
+                    linear ? ", linearised problem (frequency domain)" : "",
+                    rows_table(m.pts).pretty().c_str());
+        std::printf("w -> 0 limit from %s (squeeze term on): k0 = %.6g, C0 = %.6g%s\n",
+                    linear ? "the linearised problem" : "steady solves", lf.k0, lf.C0,
+                    lf.converged ? "" : " (NOT CONVERGED)");
         if (!s.out.empty()) std::printf("wrote %s\n", s.out.c_str());
     }
-    return ok ? 0 : 2;
+    return m.ok ? 0 : 2;
 }
 
 } // namespace ehl

@@ -1,6 +1,7 @@
 #pragma once
 /// `ehl_tables impedance`: dynamic stiffness k(w) and damping C(w) of one lubricated contact by forced
-/// oscillation of the approach (contact_impedance.hpp), at a list of angular frequencies. Reports a text
+/// oscillation of the approach (contact_impedance.hpp) or (--method linear) from the linearised problem in
+/// the frequency domain (linear_impedance.hpp), at a list of angular frequencies. Reports a text
 /// table, one JSON object (--json) and/or a CSV file (--out, rewritten after every frequency, so a killed
 /// run keeps the finished ones), each with the effective inputs.
 

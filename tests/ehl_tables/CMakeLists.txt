@@ -60,3 +60,9 @@ ehlb_add_test(test_linear_impedance
   SOURCES impedance/test_linear_impedance.cpp
   LIBS ehl
   LABELS unit)
+# `ehl_tables impedance --method linear|time`: same JSON plus "method", linear against time at w = 1, errors
+# (33^2, a few seconds).
+ehlb_add_script_test(Impedance.MethodLinearOrTime
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/impedance_method_test.sh $<TARGET_FILE:ehl_tables> ${CMAKE_CURRENT_BINARY_DIR}/impedance_method
+  LABELS unit
+  TIMEOUT 120)
