@@ -239,7 +239,7 @@ Measured run_linear(const TransientProblem& p, const std::vector<double>& ws, co
     std::fprintf(stderr,
                  "impedance (linear): %d unknowns, steady %.2f s, assembly %.2f s; w -> 0: k0 = %.6g, "
                  "C0 = %.6g%s%s\n",
-                 r.unknowns, r.steady.wall_s, r.assembly_s, m.lf.k0, m.lf.C0,
+                 r.unknowns, r.steady_s, r.assembly_s, m.lf.k0, m.lf.C0,
                  r.converged ? "" : ", FAILED: ", r.reason.c_str());
     const std::string provenance_lf = provenance +
                                       "\nlinearised problem in the frequency domain; w -> 0 limit "

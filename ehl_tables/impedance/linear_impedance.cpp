@@ -105,14 +105,6 @@ void linear_residual(LinearBase& b, const Field& pr, const Field& pi, double A, 
     }
 }
 
-double perturbation_load(const Grid& g, const Field& p1) {
-    double s = 0.0;
-    for (int j = 1; j < g.ny - 1; ++j)
-        for (int i = 1; i < g.nx - 1; ++i)
-            s += p1(j, i);
-    return 1.5 / std::numbers::pi * g.hx * g.hy * s;
-}
-
 void validate(const LinearImpedanceProblem& p) {
     validate(p.steady);
     if (p.steady.grid > linear_impedance_max_grid)
@@ -206,6 +198,7 @@ LinearImpedanceResult solve_linear_impedance(const LinearImpedanceProblem& pb) {
     const auto t0 = Clock::now();
     LinearImpedanceResult out;
     out.steady = solve_steady_tight(pb.steady, pb.tol_residual, pb.tol_force, pb.tol_delta);
+    out.steady_s = seconds_since(t0);
     if (!out.steady.converged) {
         out.reason = "steady base not converged: " + out.steady.reason;
         out.wall_s = seconds_since(t0);

@@ -46,9 +46,6 @@ void linear_reynolds(LinearBase& b, const Field& p1, double A, Field& l1, Field&
 void linear_residual(LinearBase& b, const Field& pr, const Field& pi, double A, std::complex<double> s,
                      Field& rr, Field& ri);
 
-/// (3/(2 pi)) hx hy sum of a perturbation field over the interior nodes: its load (eq 4) [-].
-double perturbation_load(const Grid& g, const Field& p1);
-
 /// Largest grid of the dense solve (points per side) [-].
 inline constexpr int linear_impedance_max_grid = 65;
 
@@ -85,6 +82,7 @@ struct LinearImpedanceResult {
     int unknowns = 0;                         ///< pressurised interior nodes [-]
     bool converged = false;                   ///< base converged and every point finite
     std::string reason;                       ///< why not
+    double steady_s = 0.0;                    ///< steady solve of the base state [s]
     double assembly_s = 0.0;                  ///< matrix assembly [s]
     double wall_s = 0.0;                      ///< total, steady solve included [s]
 };
