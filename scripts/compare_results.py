@@ -21,7 +21,9 @@ Walks REFERENCE and compares every file with the one at the same relative path i
   *.png                 present in both (images are not compared pixel by pixel)
 --renames FILE: a JSON object {"old name": "new name", ...} applied to CSV column names, JSON keys, HDF5
 paths (a whole path, or each of its components), HDF5 attribute names and words of text lines of
-REFERENCE before comparing (for an intended renaming of an output field).
+REFERENCE before comparing (for an intended renaming of an output field). A name of one file or object
+only: "FILE:column" for a CSV column of the files named FILE, "PATH@attribute" for an attribute of the
+HDF5 object PATH (no leading slash).
 --same-path REF=CAND: a path prefix in REFERENCE's strings that names the same place as CAND in the
 candidate's (the two source trees, the two output directories); repeatable. Files whose name contains
 "timing" (run times of the steps) are skipped.
@@ -134,7 +136,8 @@ def compare_csv(path, a_path, b_path, d, renames):
         if len(ra) != len(rb):
             d.note(f"{path}: {len(ra)} vs {len(rb)} rows")
         return
-    ha = [renamed(h, renames) for h in ra[0]]
+    base = os.path.basename(path)
+    ha = [renames.get(f"{base}:{h}", renamed(h, renames)) for h in ra[0]]
     hb = rb[0]
     if ha != hb:
         d.note(f"{path}: columns differ: only in reference {sorted(set(ha) - set(hb))}, "
@@ -295,13 +298,13 @@ def compare_h5(path, a_path, b_path, d, renames):
             if isinstance(oa, h5py.Dataset) and isinstance(ob, h5py.Dataset):
                 same_value(f"{path}:/{name}", oa[()], ob[()])
             aa, ab = attrs(oa), attrs(ob)
-            aa = {renamed(k, renames): v for k, v in aa.items()}
+            aa = {renames.get(f"{name}@{k}", renamed(k, renames)): v for k, v in aa.items()}
             for k in sorted(set(aa) | set(ab)):
                 if k not in aa or k not in ab:
                     d.note(f"{path}:/{name}@{k}: only in {'candidate' if k in ab else 'reference'}")
                 else:
                     same_value(f"{path}:/{name}@{k}", aa[k], ab[k])
-        ra, rb = attrs(fa), attrs(fb)
+        ra, rb = {renamed(k, renames): v for k, v in attrs(fa).items()}, attrs(fb)
         for k in sorted(set(ra) | set(rb)):
             if k in ra and k in rb:
                 same_value(f"{path}:@{k}", ra[k], rb[k])

@@ -28,7 +28,8 @@ void echo_contact_case(std::ostream& log, const BearingConfig& cfg) {
 /// Inner-contact stiffness vs approach at 1000 rpm, 6000 rpm and the sweep's top speed (Figure 5).
 common::Table stiffness_curve_table(const BearingConfig& cfg, const ContactAnalysis& a) {
     using namespace field;
-    common::Table curve({speed.name, approach.name, Q_ehl.name, k_ehl.name, Q_dry.name, k_dry.name, L.name});
+    common::Table curve(
+        {speed.name, approach.name, force_ehl.name, k_ehl.name, force_dry.name, k_dry.name, L.name});
     for (double rpm : {1000.0, 6000.0, cfg.sweep.max_rpm}) {
         if (rpm <= 0.0) continue;
         for (const auto& p : stiffness_curve(cfg, a.dry.contact_angle, a.dry.ball_load, rpm, 61))

@@ -83,7 +83,7 @@ void write_mobility_csv(const fs::path& dir, const BearingConfig& cfg, const Bea
                         const Eigen::MatrixXcd& H, const Eigen::MatrixXd& coh) {
     const TransientSettings& ts = cfg.transient;
     const int m = static_cast<int>(r.modes.size());
-    std::vector<std::string> cols{field::f.name};
+    std::vector<std::string> cols{field::frequency.name};
     std::vector<int> excited;
     for (int k = 0; k < m; ++k)
         if (r.modes[static_cast<std::size_t>(k)].excited) {

@@ -110,6 +110,8 @@ std::span<const OutputField* const> output_fields() {
                                     &field::c,
                                     &field::alpha_ehl,
                                     &field::Q_ehl,
+                                    &field::force_ehl,
+                                    &field::force_dry,
                                     &field::flags,
                                     &field::participation,
                                     &field::excited,

@@ -4,11 +4,12 @@
 /// their names from here; `bearing_sim fields` lists the table.
 ///
 /// Names: quantity, qualifiers, then the unit ("Q_inner_N", "alpha_outer_nocf_deg", "k_ehl_N_per_m"); inner
-/// and outer spelled out; "nocf": without centrifugal force. CSV, console and JSON show the values in
-/// `unit` (angles in degrees). HDF5 files hold SI values (angles in radians); their names differ from
-/// `name` where `h5` says so: per-ball and per-speed datasets of contact angles, forces and approaches carry
-/// no unit suffix (their unit is an attribute), and a few attributes are named within their group (/frf:
-/// resolution_hz, averages). A name holding "<mode>" is a pattern: one column per mode, see per_mode().
+/// and outer spelled out; "nocf": without centrifugal force. Dimensionless numbers, text, and the HDF5
+/// arrays of signals, spectra and matrices (named by their quantity, unit in their `unit` attribute) carry
+/// no unit suffix. CSV, console and JSON show the values in `unit` (angles in degrees).
+/// HDF5 rule: the HDF5 name is the field name and the value is in the field's unit, except angles, which
+/// HDF5 holds in radians under the name without its "_deg" suffix (`h5`, `h5_unit`).
+/// A name holding "<mode>" is a pattern: one column per mode, see per_mode().
 
 #include <numbers>
 #include <span>
@@ -53,15 +54,13 @@ inline constexpr OutputField alpha_inner{"alpha_inner_deg", "deg", "inner-race c
                                          "rad"};
 inline constexpr OutputField alpha_outer{"alpha_outer_deg", "deg", "outer-race contact angle", "alpha_outer",
                                          "rad"};
-inline constexpr OutputField Q_inner{"Q_inner_N", "N", "inner-race contact force", "Q_inner"};
-inline constexpr OutputField Q_outer{"Q_outer_N", "N", "outer-race contact force", "Q_outer"};
+inline constexpr OutputField Q_inner{"Q_inner_N", "N", "inner-race contact force"};
+inline constexpr OutputField Q_outer{"Q_outer_N", "N", "outer-race contact force"};
 inline constexpr OutputField approach_inner{
     "approach_inner_m", "m",
     "inner-race contact approach delta (negative: film thicker than the "
-    "elastic approach)",
-    "approach_inner"};
-inline constexpr OutputField approach_outer{"approach_outer_m", "m", "outer-race contact approach delta",
-                                            "approach_outer"};
+    "elastic approach)"};
+inline constexpr OutputField approach_outer{"approach_outer_m", "m", "outer-race contact approach delta"};
 inline constexpr OutputField k_inner{"k_inner_N_per_m", "N/m", "inner-race contact stiffness dQ/d(delta)"};
 inline constexpr OutputField k_outer{"k_outer_N_per_m", "N/m", "outer-race contact stiffness dQ/d(delta)"};
 inline constexpr OutputField u_s{"u_s_m_per_s", "m/s", "sum velocity of the contact surfaces (entrainment)"};
@@ -84,8 +83,7 @@ inline constexpr OutputField axial_displacement{"axial_displacement_m", "m", "me
 inline constexpr OutputField axial_load{"axial_load_N", "N", "axial load F_a (operating.axial_load)"};
 inline constexpr OutputField newton_iterations{"newton_iterations", "", "Newton iterations of the statics"};
 inline constexpr OutputField residual{"residual_N", "N", "force residual of the static equilibrium"};
-inline constexpr OutputField ring{"ring", "", "outer-ring model (rigid, or flexible with its CMS sizes)",
-                                  "ring_model"};
+inline constexpr OutputField ring{"ring", "", "outer-ring model (rigid, or flexible with its CMS sizes)"};
 inline constexpr OutputField contact_model{"contact_model", "", "contact law (contact.model)"};
 inline constexpr OutputField contact_damping{"contact_damping", "", "contact damping (contact.damping)"};
 inline constexpr OutputField contact_notes{
@@ -131,12 +129,11 @@ inline constexpr OutputField alpha_outer_nocf{"alpha_outer_nocf_deg", "deg",
                                               "alpha_outer_nocf", "rad"};
 inline constexpr OutputField alpha_dry{"alpha_dry_deg", "deg", "inner-race contact angle with dry contacts",
                                        "alpha_dry", "rad"};
-inline constexpr OutputField Q_inner_nocf{
-    "Q_inner_nocf_N", "N", "mean inner-race contact force without centrifugal force", "Q_inner_nocf"};
-inline constexpr OutputField Q_outer_nocf{
-    "Q_outer_nocf_N", "N", "mean outer-race contact force without centrifugal force", "Q_outer_nocf"};
-inline constexpr OutputField Q_dry{"Q_dry_N", "N", "inner-race contact force with dry (Hertz) contacts",
-                                   "Q_dry"};
+inline constexpr OutputField Q_inner_nocf{"Q_inner_nocf_N", "N",
+                                          "mean inner-race contact force without centrifugal force"};
+inline constexpr OutputField Q_outer_nocf{"Q_outer_nocf_N", "N",
+                                          "mean outer-race contact force without centrifugal force"};
+inline constexpr OutputField Q_dry{"Q_dry_N", "N", "inner-race contact force with dry (Hertz) contacts"};
 inline constexpr OutputField f_mode{"f_<mode>_hz", "Hz", "frequency of a tracked mode, lubricated contacts"};
 inline constexpr OutputField f_dry_mode{"f_dry_<mode>_hz", "Hz", "frequency of a tracked mode, dry contacts"};
 inline constexpr OutputField ratio_mode{"ratio_<mode>", "", "frequency lubricated / dry of a tracked mode"};
@@ -192,6 +189,10 @@ inline constexpr OutputField alpha_ehl{"alpha_ehl_deg", "deg",
                                        "with EHL contacts",
                                        "alpha_ehl", "rad"};
 inline constexpr OutputField Q_ehl{"Q_ehl_N", "N", "contact force with EHL contacts"};
+inline constexpr OutputField force_ehl{"force_ehl_N", "N",
+                                       "contact force at the approach of the curve, EHL contact"};
+inline constexpr OutputField force_dry{"force_dry_N", "N",
+                                       "contact force at the approach of the curve, dry (Hertz) contact"};
 inline constexpr OutputField flags{"flags", "", "common::ContactFlag bits of the EHL contact law"};
 
 // --- transient: modal_damping.csv, mobility.csv, transient.h5, the transient JSON ------------------------
@@ -225,8 +226,8 @@ inline constexpr OutputField drive_point_im{"drive_point_im_m_per_Ns", "m/(N s)"
 inline constexpr OutputField drive_point_coherence{"drive_point_coherence", "",
                                                    "coherence of the drive point"};
 inline constexpr OutputField excitation{"excitation", "", "where and along which direction the force acts"};
-inline constexpr OutputField frf_resolution{"frf_resolution_hz", "Hz", "FRF line spacing", "resolution_hz"};
-inline constexpr OutputField frf_averages{"frf_averages", "", "Welch averages of the FRFs", "averages"};
+inline constexpr OutputField frf_resolution{"frf_resolution_hz", "Hz", "FRF line spacing"};
+inline constexpr OutputField frf_averages{"frf_averages", "", "Welch averages of the FRFs"};
 inline constexpr OutputField max_ball_excursion{"max_ball_excursion_m", "m",
                                                 "largest ball displacement from the static state"};
 inline constexpr OutputField max_relative_approach_change{"max_relative_approach_change", "",
@@ -234,7 +235,7 @@ inline constexpr OutputField max_relative_approach_change{"max_relative_approach
                                                           "value (small-amplitude analysis: << 1)"};
 inline constexpr OutputField sample_rate{"sample_rate_hz", "Hz", "sampling rate of the stored signals"};
 inline constexpr OutputField discarded_samples{"discarded_samples", "", "samples before the analysed part"};
-inline constexpr OutputField newmark_dt{"dt_s", "s", "Newmark time step", "newmark_dt_s"};
+inline constexpr OutputField newmark_dt{"dt_s", "s", "Newmark time step"};
 inline constexpr OutputField steps{"steps", "", "Newmark steps"};
 inline constexpr OutputField steps_per_s{"steps_per_s", "1/s", "Newmark steps per wall-clock second"};
 inline constexpr OutputField iterations{"iterations", "", "Newton corrections over all steps"};
@@ -250,7 +251,8 @@ inline constexpr OutputField eta{"eta", "sqrt(kg) m",
 inline constexpr OutputField eta_dot{"eta_dot", "sqrt(kg) m/s", "natural velocities d eta/dt"};
 inline constexpr OutputField drive_velocity{"drive_velocity", "m/s",
                                             "b^T v: velocity of the excitation point along the force"};
-inline constexpr OutputField frequency{"frequency_hz", "Hz", "FRF lines inside the force band"};
+inline constexpr OutputField frequency{"frequency_hz", "Hz",
+                                       "frequency of the FRF lines inside the force band"};
 inline constexpr OutputField suu{"suu", "N^2/Hz", "auto-spectral density of the force"};
 inline constexpr OutputField h1_real{"h1_real", "", "H1 estimate per channel, real part"};
 inline constexpr OutputField h1_imag{"h1_imag", "", "H1 estimate per channel, imaginary part"};

@@ -26,3 +26,11 @@ ehlb_add_test(test_transient
     transient/test_transient.cpp
   LIBS bearing
   LABELS unit)
+
+# The table of output fields: unique names, unit suffixes, the HDF5 naming rule, the `fields` listing.
+ehlb_add_test(test_output_fields
+  SOURCES
+    io/test_output_fields.cpp
+  LIBS bearing
+  LABELS unit)
+add_dependencies(test_output_fields bearing_sim)
