@@ -234,12 +234,15 @@ Measured run_linear(const TransientProblem& p, const std::vector<double>& ws, co
         const LinearImpedanceResult r0 = solve_linear_impedance(lp0);
         m.lf.C0 = r0.points.empty() ? 0.0 : r0.points[0].C;
     }
-    for (std::size_t k = 1; k < r.points.size(); ++k)
+    std::string iterations; // GMRES iterations of the points w > 0
+    for (std::size_t k = 1; k < r.points.size(); ++k) {
         m.pts.push_back(as_row(r.points[k], r.steady));
+        iterations += (k > 1 ? ", " : "") + std::to_string(r.points[k].iterations);
+    }
     std::fprintf(stderr,
                  "impedance (linear): %d unknowns, steady %.2f s, assembly %.2f s; w -> 0: k0 = %.6g, "
-                 "C0 = %.6g%s%s\n",
-                 r.unknowns, r.steady_s, r.assembly_s, m.lf.k0, m.lf.C0,
+                 "C0 = %.6g; GMRES iterations per w: %s%s%s\n",
+                 r.unknowns, r.steady_s, r.assembly_s, m.lf.k0, m.lf.C0, iterations.c_str(),
                  r.converged ? "" : ", FAILED: ", r.reason.c_str());
     const std::string provenance_lf = provenance +
                                       "\nlinearised problem in the frequency domain; w -> 0 limit "

@@ -1,6 +1,7 @@
 #include "ehl_tables/impedance/linear_impedance.hpp"
 
 #include "common/core/error.hpp"
+#include "ehl_tables/impedance/gmres.hpp"
 #include "ehl_tables/steady/solver_timing.hpp"
 #include "ehl_tables/transient/transient_solver.hpp"
 
@@ -118,6 +119,10 @@ void validate(const LinearImpedanceProblem& p) {
     if (p.w.empty()) throw common::Error("w: at least one frequency needed");
     for (double w : p.w)
         common::require_range("w", w, 0.0, 1e4);
+    if (p.gmres_restart < 1 || p.gmres_max_iterations < 1)
+        throw common::Error("gmres_restart = " + std::to_string(p.gmres_restart) +
+                            ", gmres_max_iterations = " + std::to_string(p.gmres_max_iterations) +
+                            ": both must be >= 1");
 }
 
 namespace {
@@ -170,8 +175,8 @@ auto vector_load(const Grid& g, const V& v) {
 
 /// w = 0: k from K0 p0 = -bl; C = d Im(I1)/dw at w = 0 = load of p' with K0 p' = Sm p0 + bq (the
 /// quasi-static squeezed mass of p0; both symbols have ds/dw = i at w = 0), 0 without squeeze term.
-LinearImpedancePoint solve_static(const DenseSystem& d, const Grid& g, bool squeeze) {
-    const Eigen::PartialPivLU<RealMatrix> lu(d.K0);
+LinearImpedancePoint solve_static(const DenseSystem& d, const Eigen::PartialPivLU<RealMatrix>& lu,
+                                  const Grid& g, bool squeeze) {
     const Eigen::VectorXd p0 = lu.solve(-d.bl);
     LinearImpedancePoint pt;
     pt.k = vector_load(g, p0);
@@ -179,13 +184,62 @@ LinearImpedancePoint solve_static(const DenseSystem& d, const Grid& g, bool sque
     return pt;
 }
 
-/// w > 0: the complex solve.
-LinearImpedancePoint solve_at(const DenseSystem& d, const Grid& g, double w, std::complex<double> s) {
+/// The right-hand side -(bl - s bq) of the complex system.
+Eigen::VectorXcd complex_rhs(const DenseSystem& d, std::complex<double> s) {
+    return -(d.bl.cast<std::complex<double>>() - s * d.bq.cast<std::complex<double>>());
+}
+
+/// K0^-1 v for complex v: the real LU applied to the real and imaginary parts.
+Eigen::VectorXcd solve_k0(const Eigen::PartialPivLU<RealMatrix>& lu, const Eigen::VectorXcd& v) {
+    Eigen::MatrixXd ri(v.size(), 2);
+    ri.col(0) = v.real();
+    ri.col(1) = v.imag();
+    const Eigen::MatrixXd x = lu.solve(ri);
+    Eigen::VectorXcd out(v.size());
+    out.real() = x.col(0);
+    out.imag() = x.col(1);
+    return out;
+}
+
+/// Sm v for complex v (Sm real).
+Eigen::VectorXcd apply_sm(const DenseSystem& d, const Eigen::VectorXcd& v) {
+    Eigen::VectorXcd out(v.size());
+    out.real() = d.Sm * v.real();
+    out.imag() = d.Sm * v.imag();
+    return out;
+}
+
+/// The dense complex LU of K0 - s Sm.
+Eigen::VectorXcd solve_dense(const DenseSystem& d, std::complex<double> s) {
     const ComplexMatrix K = d.K0.cast<std::complex<double>>() - s * d.Sm.cast<std::complex<double>>();
-    const Eigen::VectorXcd rhs = -(d.bl.cast<std::complex<double>>() - s * d.bq.cast<std::complex<double>>());
-    const Eigen::VectorXcd p = Eigen::PartialPivLU<ComplexMatrix>(K).solve(rhs);
-    const std::complex<double> I1 = vector_load(g, p);
+    return Eigen::PartialPivLU<ComplexMatrix>(K).solve(complex_rhs(d, s));
+}
+
+/// w > 0: the complex solve, GMRES on (K0 - s Sm) K0^-1 y = rhs, p1 = K0^-1 y (the operator
+/// y - s Sm K0^-1 y), the dense LU without GMRES or where it does not reach linear_gmres_tol.
+LinearImpedancePoint solve_at(const DenseSystem& d, const Eigen::PartialPivLU<RealMatrix>& lu,
+                              const LinearImpedanceProblem& pb, const Grid& g, double w) {
+    const std::complex<double> s = squeeze_symbol(pb, w);
     LinearImpedancePoint pt;
+    Eigen::VectorXcd p;
+    if (pb.gmres) {
+        auto op = [&](const Eigen::VectorXcd& y) -> Eigen::VectorXcd {
+            return y - s * apply_sm(d, solve_k0(lu, y));
+        };
+        const GmresResult r =
+            gmres(op, complex_rhs(d, s), pb.gmres_restart, pb.gmres_max_iterations, linear_gmres_tol);
+        pt.iterations = r.iterations;
+        if (r.converged) {
+            p = solve_k0(lu, r.x);
+        } else {
+            pt.dense_fallback = true;
+            pt.reason = "GMRES not converged in " + std::to_string(r.iterations) +
+                        " iterations (relative residual " + common::format_value(r.residual) +
+                        "): dense complex LU";
+        }
+    }
+    if (!pb.gmres || pt.dense_fallback) p = solve_dense(d, s);
+    const std::complex<double> I1 = vector_load(g, p);
     pt.k = I1.real();
     pt.C = I1.imag() / w;
     return pt;
@@ -209,15 +263,17 @@ LinearImpedanceResult solve_linear_impedance(const LinearImpedanceProblem& pb) {
     out.unknowns = static_cast<int>(base.nodes.size());
     const auto ta = Clock::now();
     const DenseSystem d = assemble(base);
+    const Eigen::PartialPivLU<RealMatrix> lu(d.K0); // w = 0 solves and the GMRES preconditioner
     out.assembly_s = seconds_since(ta);
     out.converged = true;
     for (double w : pb.w) {
         const auto t1 = Clock::now();
-        LinearImpedancePoint pt =
-            w == 0.0 ? solve_static(d, g, pb.squeeze) : solve_at(d, g, w, squeeze_symbol(pb, w));
+        LinearImpedancePoint pt = w == 0.0 ? solve_static(d, lu, g, pb.squeeze) : solve_at(d, lu, pb, g, w);
         pt.w = w;
         pt.converged = std::isfinite(pt.k) && std::isfinite(pt.C);
-        if (!pt.converged) pt.reason = "non-finite solution of the linear system";
+        if (!pt.converged)
+            pt.reason =
+                "non-finite solution of the linear system" + (pt.reason.empty() ? "" : "; " + pt.reason);
         out.converged = out.converged && pt.converged;
         if (!pt.converged && out.reason.empty())
             out.reason = "w = " + common::format_value(w) + ": " + pt.reason;

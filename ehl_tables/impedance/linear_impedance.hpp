@@ -49,6 +49,10 @@ void linear_residual(LinearBase& b, const Field& pr, const Field& pi, double A, 
 /// Largest grid of the dense solve (points per side) [-].
 inline constexpr int linear_impedance_max_grid = 65;
 
+/// GMRES tolerance of the complex solve at w > 0: relative residual |rhs - (K0 - s S) p1| / |rhs| [-]
+/// (right preconditioning by K0^-1 makes the Krylov residual the true one).
+inline constexpr double linear_gmres_tol = 1e-10;
+
 /// Input of the frequency-domain solve.
 struct LinearImpedanceProblem {
     SteadyProblem steady;       ///< contact, closure, grid (<= linear_impedance_max_grid), domain
@@ -59,20 +63,25 @@ struct LinearImpedanceProblem {
     double bdf2_dt = 0.0;       ///< > 0: s = (1.5 - 2 z^-1 + 0.5 z^-2)/dT, z = exp(i w dT), the symbol
                                 ///< of the time-domain BDF2 step, in place of i w [-]
     std::vector<double> w{1.0}; ///< angular frequencies [1/unit T], >= 0 (w = 0: the quasi-static limit)
+    bool gmres = true;          ///< w > 0 by GMRES preconditioned by the LU of K0; false: dense complex LU
+    int gmres_restart = 60;     ///< Krylov dimension per restart cycle [-], >= 1
+    int gmres_max_iterations = 600; ///< beyond it the point falls back to the dense complex LU [-], >= 1
 };
 
 /// Throws common::Error naming the first invalid field (the steady part, grid above
-/// linear_impedance_max_grid, negative or non-finite w, bdf2_dt < 0).
+/// linear_impedance_max_grid, negative or non-finite w, bdf2_dt < 0, GMRES restart or limit < 1).
 void validate(const LinearImpedanceProblem& p);
 
 /// k and C at one frequency.
 struct LinearImpedancePoint {
-    double w = 0.0;         ///< angular frequency [1/unit T]
-    double k = 0.0;         ///< Re(I1)/A [-]
-    double C = 0.0;         ///< Im(I1)/(w A); at w = 0 the limit d Im(I1)/dw / A [-]
-    bool converged = false; ///< base converged and the solve finite
-    std::string reason;     ///< why not
-    double wall_s = 0.0;    ///< factorisation and solve [s]
+    double w = 0.0;              ///< angular frequency [1/unit T]
+    double k = 0.0;              ///< Re(I1)/A [-]
+    double C = 0.0;              ///< Im(I1)/(w A); at w = 0 the limit d Im(I1)/dw / A [-]
+    bool converged = false;      ///< base converged and the solve finite
+    std::string reason;          ///< why not, or why the dense LU replaced GMRES
+    double wall_s = 0.0;         ///< factorisation and solve [s]
+    int iterations = 0;          ///< GMRES iterations (0 at w = 0 and with the dense LU alone) [-]
+    bool dense_fallback = false; ///< GMRES did not reach linear_gmres_tol: the dense complex LU solved it
 };
 
 /// Result of one frequency-domain solve.
@@ -83,12 +92,14 @@ struct LinearImpedanceResult {
     bool converged = false;                   ///< base converged and every point finite
     std::string reason;                       ///< why not
     double steady_s = 0.0;                    ///< steady solve of the base state [s]
-    double assembly_s = 0.0;                  ///< matrix assembly [s]
+    double assembly_s = 0.0;                  ///< matrix assembly and the real LU of K0 [s]
     double wall_s = 0.0;                      ///< total, steady solve included [s]
 };
 
-/// One steady solve, then k(w), C(w) at every w of the list by a dense complex LU (Eigen PartialPivLU)
-/// of the linearised problem (never throws for numerical failure; throws common::Error for invalid input).
+/// One steady solve, then k(w), C(w) at every w of the list from the linearised problem (K0 - s S) p1 =
+/// rhs: GMRES(gmres_restart) right-preconditioned by the real LU of K0, or a dense complex LU (Eigen
+/// PartialPivLU) with gmres = false or where GMRES does not converge (never throws for numerical failure;
+/// throws common::Error for invalid input).
 LinearImpedanceResult solve_linear_impedance(const LinearImpedanceProblem& problem);
 
 } // namespace ehl

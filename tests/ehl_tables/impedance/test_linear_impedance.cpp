@@ -1,6 +1,6 @@
 // The linearised EHL problem in the frequency domain (33^2 grids): the kernel against finite differences
 // of the discrete steady operator, the squeeze part against its closed form, the w = 0 limit against held
-// steady films, and k(w), C(w) against the time-domain forced oscillation.
+// steady films, k(w), C(w) against the time-domain forced oscillation, and GMRES against the dense LU.
 #include "common/core/error.hpp"
 #include "ehl_tables/impedance/contact_impedance.hpp"
 #include "ehl_tables/impedance/linear_impedance.hpp"
@@ -230,4 +230,43 @@ TEST(LinearImpedance, AgreesWithTheForcedOscillation) {
         EXPECT_NEAR(e.C / t.C, 1.0, w < 2.0 ? 1e-2 : 3e-2) << "w = " << w;
         EXPECT_NEAR(b.C / t.C, 1.0, 1e-2) << "w = " << w;
     }
+}
+
+TEST(LinearImpedance, GmresAgreesWithTheDenseLu) {
+    // GMRES preconditioned by the LU of K0 against the dense complex LU, both on the same base state
+    LinearImpedanceProblem p = linear_problem({0.25, 1.0, 3.0, 10.0, 30.0});
+    const LinearImpedanceResult it = solve_linear_impedance(p);
+    p.gmres = false;
+    const LinearImpedanceResult lu = solve_linear_impedance(p);
+    ASSERT_TRUE(it.converged) << it.reason;
+    ASSERT_TRUE(lu.converged) << lu.reason;
+    ASSERT_EQ(it.points.size(), lu.points.size());
+    for (std::size_t n = 0; n < it.points.size(); ++n) {
+        const LinearImpedancePoint &a = it.points[n], &b = lu.points[n];
+        std::printf("w = %g: GMRES k = %.12g, C = %.12g (%d iterations); LU k = %.12g, C = %.12g\n", a.w, a.k,
+                    a.C, a.iterations, b.k, b.C);
+        EXPECT_FALSE(a.dense_fallback) << a.reason;
+        EXPECT_GT(a.iterations, 0);
+        EXPECT_EQ(b.iterations, 0);
+        EXPECT_NEAR(a.k, b.k, 1e-8 * std::fabs(b.k)) << "w = " << a.w;
+        EXPECT_NEAR(a.C, b.C, 1e-8 * std::fabs(b.C)) << "w = " << a.w;
+    }
+}
+
+TEST(LinearImpedance, UnconvergedGmresFallsBackToTheDenseLu) {
+    LinearImpedanceProblem p = linear_problem({3.0});
+    p.gmres_max_iterations = 1;
+    const LinearImpedanceResult it = solve_linear_impedance(p);
+    p.gmres = false;
+    const LinearImpedanceResult lu = solve_linear_impedance(p);
+    ASSERT_TRUE(it.converged) << it.reason;
+    ASSERT_EQ(it.points.size(), 1u);
+    const LinearImpedancePoint& a = it.points[0];
+    EXPECT_TRUE(a.dense_fallback);
+    EXPECT_EQ(a.iterations, 1);
+    EXPECT_NE(a.reason.find("GMRES not converged"), std::string::npos) << a.reason;
+    EXPECT_EQ(a.k, lu.points[0].k);
+    EXPECT_EQ(a.C, lu.points[0].C);
+    p.gmres_max_iterations = 0;
+    EXPECT_THROW(solve_linear_impedance(p), common::Error);
 }
