@@ -60,21 +60,7 @@ nlohmann::json static_json(const BearingModel& model, const StaticResult& s) {
 }
 
 void print_static(std::ostream& os, const StaticResult& s) {
-    using namespace field;
-    common::Table t({ball.name, theta.name, alpha_inner.name, alpha_outer.name, Q_inner.name, Q_outer.name,
-                     approach_inner.name, approach_outer.name});
-    for (std::size_t i = 0; i < s.balls.size(); ++i) {
-        const auto& b = s.balls[i];
-        t.row()
-            .add(static_cast<double>(i + 1))
-            .add(deg(b.theta))
-            .add(deg(b.inner.angle))
-            .add(deg(b.outer.angle))
-            .add(b.inner.force)
-            .add(b.outer.force)
-            .add(b.inner.approach)
-            .add(b.outer.approach);
-    }
+    const common::Table t = static_ball_table(s).first_columns(8); // ball .. approach_outer
     os << "static equilibrium (" << s.iterations << " Newton iterations, residual " << s.residual
        << " N): axial stiffness " << s.axial_stiffness << " N/m, mean axial ring displacement "
        << s.axial_displacement << " m\n"

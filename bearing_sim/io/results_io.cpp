@@ -16,27 +16,6 @@ namespace bearing {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
-
-/// A named series of numbers for an HDF5 file.
-struct Series {
-    const OutputField* field;
-    std::vector<double> values;
-};
-
-template <class Item>
-std::vector<double> collect(const std::vector<Item>& items, const std::function<double(const Item&)>& get) {
-    std::vector<double> v;
-    v.reserve(items.size());
-    for (const Item& i : items)
-        v.push_back(get(i));
-    return v;
-}
-
-// --- static ----------------------------------------------------------------------------------------------
-
 common::Table static_ball_table(const StaticResult& s) {
     using namespace field;
     common::Table t({ball.name, theta.name, alpha_inner.name, alpha_outer.name, Q_inner.name, Q_outer.name,
@@ -68,6 +47,27 @@ common::Table static_ball_table(const StaticResult& s) {
     }
     return t;
 }
+
+namespace {
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+/// A named series of numbers for an HDF5 file.
+struct Series {
+    const OutputField* field;
+    std::vector<double> values;
+};
+
+template <class Item>
+std::vector<double> collect(const std::vector<Item>& items, const std::function<double(const Item&)>& get) {
+    std::vector<double> v;
+    v.reserve(items.size());
+    for (const Item& i : items)
+        v.push_back(get(i));
+    return v;
+}
+
+// --- static ----------------------------------------------------------------------------------------------
 
 /// Per-ball datasets of static.h5 (SI units).
 std::vector<Series> static_ball_series(const StaticResult& s) {

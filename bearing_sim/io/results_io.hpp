@@ -4,6 +4,7 @@
 /// dataset and attribute names come from output_fields.hpp.
 
 #include "bearing_sim/analysis/bearing_analysis.hpp"
+#include "common/io/output.hpp"
 
 #include <filesystem>
 #include <span>
@@ -34,6 +35,10 @@ struct ContactNotes {
     std::string inner, outer;
 };
 ContactNotes contact_notes(const std::vector<BallEval>& balls);
+
+/// The per-ball table of static.csv: ball, azimuth, contact angles, loads and approaches (the console's
+/// columns, in this order), then stiffness, sum velocity, M, L, damping and flags of both contacts.
+common::Table static_ball_table(const StaticResult& s);
 
 /// static.csv (per ball) and static.h5 (state, per-ball datasets, summary attributes).
 void write_static(const std::filesystem::path& dir, const BearingConfig& cfg, const BearingModel& model,

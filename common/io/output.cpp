@@ -85,6 +85,14 @@ void TemporaryFile::commit() {
     committed_ = true;
 }
 
+Table Table::first_columns(std::size_t n) const {
+    n = std::min(n, columns_.size());
+    Table t(std::vector<std::string>(columns_.begin(), columns_.begin() + static_cast<std::ptrdiff_t>(n)));
+    for (const auto& r : cells_)
+        t.cells_.emplace_back(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(std::min(n, r.size())));
+    return t;
+}
+
 Table& Table::row() {
     cells_.emplace_back();
     return *this;

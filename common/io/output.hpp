@@ -53,6 +53,8 @@ public:
     std::string csv(const std::string& comment = {}) const;
     /// Aligned text with `digits` significant digits.
     std::string pretty(int digits = 5) const;
+    /// The table of the first n columns (all of them if n is larger).
+    Table first_columns(std::size_t n) const;
     std::size_t rows() const { return cells_.size(); }
 
 private:
